@@ -30,6 +30,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from .cache import memoize
 from .errors import InputError
 from .regimes import Regime
 from .signal import amplitude_spectrum
@@ -149,50 +150,57 @@ def growth_rates(sweep: Sweep, node: int | None = None, *, band_hz=None, tail: f
         raise InputError(f"{where}: floor = {floor!r}: allowed: a number > 0 (units of the clearance)")
     bands = None if band_hz is None else _bands(band_hz, len(sweep.speeds_rpm), where)
     n = sweep.journal_node if node is None else node
-    x, y = sweep.signal(f"x{n}"), sweep.signal(f"y{n}")
-    N = sweep.steps_per_rev
-    R = x.shape[1] // N
-    if R < 3:
-        raise InputError(f"{where}: {R} recorded revolutions: allowed: at least 3")
-    revs = np.concatenate([x[:, : R * N].reshape(-1, R, N), y[:, : R * N].reshape(-1, R, N)], axis=2)
-    with np.errstate(invalid="ignore"):
-        r = np.sqrt(np.sum(np.diff(revs, axis=1) ** 2, axis=2))  # (speeds, R - 1)
-    first = int(np.floor((R - 1) * (1 - tail)))
-    out = np.full(len(sweep.speeds_rpm), np.nan)
-    level = floor * sweep.clearance
-    if bands is not None:
-        half = (R - 1 - first) // 2  # revolutions per half of the tail
-        if half < 4:
-            raise InputError(f"{where}: {R} recorded revolutions and tail = {tail}: allowed: a tail of at least 9 "
-                             "revolutions with band_hz (two halves of 4 or more)")
-        xy = np.stack([x[:, : R * N], y[:, : R * N]], axis=1)  # (speeds, 2, samples)
+
+    def compute() -> np.ndarray:
+        x, y = sweep.signal(f"x{n}"), sweep.signal(f"y{n}")
+        N = sweep.steps_per_rev
+        R = x.shape[1] // N
+        if R < 3:
+            raise InputError(f"{where}: {R} recorded revolutions: allowed: at least 3")
+        revs = np.concatenate([x[:, : R * N].reshape(-1, R, N), y[:, : R * N].reshape(-1, R, N)], axis=2)
         with np.errstate(invalid="ignore"):
-            d = xy[:, :, N:] - xy[:, :, :-N]  # departure from period-1 motion
-        a0 = first * N
-        parts = [d[:, :, a0 : a0 + half * N], d[:, :, a0 + half * N : a0 + 2 * half * N]]
+            r = np.sqrt(np.sum(np.diff(revs, axis=1) ** 2, axis=2))  # (speeds, R - 1)
+        first = int(np.floor((R - 1) * (1 - tail)))
+        out = np.full(len(sweep.speeds_rpm), np.nan)
+        level = floor * sweep.clearance
+        if bands is not None:
+            half = (R - 1 - first) // 2  # revolutions per half of the tail
+            if half < 4:
+                raise InputError(f"{where}: {R} recorded revolutions and tail = {tail}: allowed: a tail of at least 9 "
+                                 "revolutions with band_hz (two halves of 4 or more)")
+            xy = np.stack([x[:, : R * N], y[:, : R * N]], axis=1)  # (speeds, 2, samples)
+            with np.errstate(invalid="ignore"):
+                d = xy[:, :, N:] - xy[:, :, :-N]  # departure from period-1 motion
+            a0 = first * N
+            parts = [d[:, :, a0 : a0 + half * N], d[:, :, a0 + half * N : a0 + 2 * half * N]]
+            for i, speed in enumerate(sweep.speeds_rpm):
+                if bands[i] is None or not sweep.ok[i] or not all(np.isfinite(p[i]).all() for p in parts):
+                    continue
+                b_lo, b_hi = bands[i]
+                spec = [amplitude_spectrum(p[i], N * speed / 60) for p in parts]
+                amp = [np.sqrt(np.sum(sp.amplitude**2, axis=0)) for sp in spec]
+                band = (spec[0].freq_hz >= b_lo) & (spec[0].freq_hz <= b_hi)
+                if not band.any():
+                    continue
+                k = np.flatnonzero(band)[np.argmax(amp[1][band])]
+                if amp[1][k] > level and amp[0][k] > 0:
+                    out[i] = np.log(amp[1][k] / amp[0][k]) / (half * 60.0 / speed)
+            return out
         for i, speed in enumerate(sweep.speeds_rpm):
-            if bands[i] is None or not sweep.ok[i] or not all(np.isfinite(p[i]).all() for p in parts):
+            if not sweep.ok[i]:
                 continue
-            b_lo, b_hi = bands[i]
-            spec = [amplitude_spectrum(p[i], N * speed / 60) for p in parts]
-            amp = [np.sqrt(np.sum(sp.amplitude**2, axis=0)) for sp in spec]
-            band = (spec[0].freq_hz >= b_lo) & (spec[0].freq_hz <= b_hi)
-            if not band.any():
+            ri = r[i, first:]
+            use = np.isfinite(ri) & (ri > level)
+            if use.sum() < 8:
                 continue
-            k = np.flatnonzero(band)[np.argmax(amp[1][band])]
-            if amp[1][k] > level and amp[0][k] > 0:
-                out[i] = np.log(amp[1][k] / amp[0][k]) / (half * 60.0 / speed)
+            t = (first + np.flatnonzero(use)) * 60.0 / speed  # time of revolution n (s)
+            out[i] = np.polyfit(t, np.log(ri[use]), 1)[0]
         return out
-    for i, speed in enumerate(sweep.speeds_rpm):
-        if not sweep.ok[i]:
-            continue
-        ri = r[i, first:]
-        use = np.isfinite(ri) & (ri > level)
-        if use.sum() < 8:
-            continue
-        t = (first + np.flatnonzero(use)) * 60.0 / speed  # time of revolution n (s)
-        out[i] = np.polyfit(t, np.log(ri[use]), 1)[0]
-    return out
+
+    # a stored sweep's analyses are kept on disk (rotorlib.cache.memoize; Sweep docstring)
+    key = {**sweep.memo_inputs(), "node": n, "tail": tail, "floor": floor,
+           "band_hz": None if bands is None else [None if b is None else list(b) for b in bands]}
+    return memoize("growth_rates", key, compute, enabled=sweep.stored)
 
 
 def growing_categories(categories: Sequence[str | Regime | None],

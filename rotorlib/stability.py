@@ -47,6 +47,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
+from .cache import memoize
 from .capone import _ocvirk_load, linear_coefficients, ocvirk_equilibrium, sigma_of
 from .description import JournalBearing, Point, Rotor, Section
 from .errors import InputError
@@ -431,18 +432,24 @@ def stability_map(rotor: Rotor | LinearModel, speeds_rpm, model: str = "lmm", n_
     """
     m = _oil_model(rotor, model)
     speeds = _speeds(speeds_rpm, "stability_map")
-    lam = np.full((speeds.size, n_modes), np.nan + 0j)
-    whirl = np.full((speeds.size, n_modes), "", dtype=object)
-    growth = np.empty(speeds.size)
-    ecc = np.empty(speeds.size)
-    for i, s in enumerate(speeds):
-        ls = linear_stability(m, s)
-        k = min(n_modes, len(ls.modes.eigenvalues))
-        lam[i, :k] = ls.modes.eigenvalues[:k]
-        whirl[i, :k] = ls.modes.whirl[:k]
-        growth[i] = ls.growth_rate
-        ecc[i] = ls.equilibrium.eccentricity
-    return StabilityMap(speeds, lam, whirl, growth, ecc)
+
+    def compute() -> StabilityMap:
+        lam = np.full((speeds.size, n_modes), np.nan + 0j)
+        whirl = np.full((speeds.size, n_modes), "", dtype=object)
+        growth = np.empty(speeds.size)
+        ecc = np.empty(speeds.size)
+        for i, s in enumerate(speeds):
+            ls = linear_stability(m, s)
+            k = min(n_modes, len(ls.modes.eigenvalues))
+            lam[i, :k] = ls.modes.eigenvalues[:k]
+            whirl[i, :k] = ls.modes.whirl[:k]
+            growth[i] = ls.growth_rate
+            ecc[i] = ls.equilibrium.eccentricity
+        return StabilityMap(speeds, lam, whirl, growth, ecc)
+
+    # a map from a description is kept on disk (rotorlib.cache.memoize); an assembled model may have been edited
+    key = {"rotor": m.rotor.to_dict(), "model": m.kind, "speeds_rpm": speeds.tolist(), "n_modes": n_modes}
+    return memoize("stability_map", key, compute, enabled=isinstance(rotor, Rotor))
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from .cache import atomic_save_npz, cache_path, input_key
+from .cache import atomic_save_npz, cache_path, input_key, memoize
 from .description import Rotor
 from .errors import InputError
 from .model import build_model
@@ -79,6 +79,11 @@ class Sweep:
     fn_ref_hz : tuple of float
         First and second natural frequencies of the rotor with the journal as its spring, at rest (the paper's
         fn1 and fn2, 28.6 and 105 Hz for the rig): the references for naming spectral components.
+    from_cache, stored : bool
+        Read from the sweep cache; kept in it (read from or written to it). The analyses of a stored sweep
+        (:meth:`regimes`, :func:`rotorlib.growth.mode_growth_rates`) are kept on disk too
+        (:func:`rotorlib.cache.memoize`, keyed by :meth:`memo_inputs` and rotorlib's source): a stored sweep's
+        arrays are its record and must not be changed in place.
     """
 
     speeds_rpm: np.ndarray
@@ -93,6 +98,7 @@ class Sweep:
     inputs: dict[str, Any] = field(repr=False)
     fn_ref_hz: tuple[float, float] = (float("nan"), float("nan"))
     from_cache: bool = False
+    stored: bool = False
 
     @property
     def ok(self) -> np.ndarray:
@@ -140,20 +146,29 @@ class Sweep:
         dof = dof or self._xy(None)[1]
         return np.where(self.ok, peak_to_peak(np.nan_to_num(self.signal(dof))), np.nan)
 
+    def memo_inputs(self) -> dict[str, Any]:
+        """What determines this sweep's record: its inputs and its speeds (a :meth:`select`-ed part has fewer)."""
+        return {"inputs": self.inputs, "speeds_rpm": self.speeds_rpm.tolist()}
+
     def regimes(self, node: int | None = None, **kwargs: Any) -> list[Regime | None]:
         """Motion regime at each speed from the orbit of ``node`` (default the journal); None for failed speeds.
 
         Keyword arguments go to :func:`rotorlib.regimes.classify`; fn1 and fn2 references are ``fn_ref_hz``. The
         longest period tested, ``n_max``, defaults to 8, or to ``revolutions // 3`` for a shorter record (the
-        classifier needs three Poincare points per class).
+        classifier needs three Poincare points per class). For a stored sweep the result is memoized on disk.
         """
-        x, y = (self.signal(d) for d in self._xy(node))
-        fn1, fn2 = self.fn_ref_hz
         kwargs.setdefault("n_max", min(8, self.revolutions // 3))
-        return [
-            classify(x[i], y[i], self.steps_per_rev, s / 60, fn1, fn2, **kwargs) if self.ok[i] else None
-            for i, s in enumerate(self.speeds_rpm)
-        ]
+        fn1, fn2 = self.fn_ref_hz
+
+        def compute() -> list[Regime | None]:
+            x, y = (self.signal(d) for d in self._xy(node))
+            return [
+                classify(x[i], y[i], self.steps_per_rev, s / 60, fn1, fn2, **kwargs) if self.ok[i] else None
+                for i, s in enumerate(self.speeds_rpm)
+            ]
+
+        return memoize("regimes", {**self.memo_inputs(), "node": node, "kwargs": kwargs}, compute,
+                       enabled=self.stored)
 
     def regime_table(self, node: int | None = None, regimes: list[Regime | None] | None = None,
                      **kwargs: Any) -> list[RegimeRow]:
@@ -399,7 +414,7 @@ def sweep(
         except (KeyError, ValueError, OSError):
             pass  # unreadable or from an older layout: recompute and overwrite it
         else:
-            out.from_cache = True
+            out.from_cache = out.stored = True
             return out
 
     init = _initial_states(m, speeds, "static", initial_offset)
@@ -432,6 +447,7 @@ def sweep(
                 inputs, reference_frequencies(rotor, model))
     if cache:
         out.save(path)
+        out.stored = True
     return out
 
 

@@ -52,9 +52,9 @@ def _files(folder) -> list[str]:
 
 
 def _assert_same_sweep(a: Sweep, b: Sweep) -> None:
-    """Every stored field equal, arrays bit for bit with the same dtype (from_cache is a flag, not data)."""
+    """Every stored field equal, arrays bit for bit with the same dtype (from_cache and stored are flags, not data)."""
     for f in dataclasses.fields(Sweep):
-        if f.name == "from_cache":
+        if f.name in ("from_cache", "stored"):
             continue
         x, y = getattr(a, f.name), getattr(b, f.name)
         if isinstance(x, np.ndarray):
