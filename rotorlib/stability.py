@@ -521,7 +521,8 @@ def threshold_speed(
     Returns
     -------
     Threshold or None
-        None if the growth rate stays negative over the whole range.
+        None if the growth rate stays negative over the whole range. For a description (not an assembled model)
+        the result is kept on disk (:func:`rotorlib.cache.memoize`).
 
     Examples
     --------
@@ -537,31 +538,37 @@ def threshold_speed(
     if band_hz is not None and not (0 <= band_hz[0] < band_hz[1]):
         raise InputError(f"threshold_speed: band_hz = {band_hz!r}: allowed: None or (low, high) Hz, low < high")
 
-    def rate(s: float) -> float:
-        return _band_rate(m, s, band_hz)
+    def compute() -> Threshold | None:
+        def rate(s: float) -> float:
+            return _band_rate(m, s, band_hz)
 
-    grid = np.geomspace(lo, hi, max(int(n_grid), 2))
-    g = np.array([rate(s) for s in grid])
-    if g[0] >= 0:
-        raise InputError(f"threshold_speed: {m.rotor.name} is already unstable at {lo:g} rev/min: "
-                         "allowed: a range starting where the equilibrium is stable")
-    up = np.flatnonzero((g[:-1] < 0) & (g[1:] >= 0))
-    if up.size == 0:
-        return None
-    i = int(up[0])
-    s = float(brentq(rate, grid[i], grid[i + 1], xtol=1e-3, rtol=1e-12))
-    ls = linear_stability(m, s)
-    lam_m = ls.modes.eigenvalues
-    if band_hz is None:
-        j = int(np.argmin(np.abs(lam_m - ls.least_stable)))
-    else:
-        f = ls.modes.frequencies_hz
-        idx = np.flatnonzero((f >= band_hz[0]) & (f <= band_hz[1]))
-        j = int(idx[np.argmax(lam_m[idx].real)])
-    lam = complex(lam_m[j])
-    f = lam.imag / (2 * np.pi)
-    eq = ls.equilibrium
-    return Threshold(s, f, f / (s / 60), ls.modes.whirl[j], eq.eccentricity, eq.attitude_deg, eq.sommerfeld)
+        grid = np.geomspace(lo, hi, max(int(n_grid), 2))
+        g = np.array([rate(s) for s in grid])
+        if g[0] >= 0:
+            raise InputError(f"threshold_speed: {m.rotor.name} is already unstable at {lo:g} rev/min: "
+                             "allowed: a range starting where the equilibrium is stable")
+        up = np.flatnonzero((g[:-1] < 0) & (g[1:] >= 0))
+        if up.size == 0:
+            return None
+        i = int(up[0])
+        s = float(brentq(rate, grid[i], grid[i + 1], xtol=1e-3, rtol=1e-12))
+        ls = linear_stability(m, s)
+        lam_m = ls.modes.eigenvalues
+        if band_hz is None:
+            j = int(np.argmin(np.abs(lam_m - ls.least_stable)))
+        else:
+            f = ls.modes.frequencies_hz
+            idx = np.flatnonzero((f >= band_hz[0]) & (f <= band_hz[1]))
+            j = int(idx[np.argmax(lam_m[idx].real)])
+        lam = complex(lam_m[j])
+        f = lam.imag / (2 * np.pi)
+        eq = ls.equilibrium
+        return Threshold(s, f, f / (s / 60), ls.modes.whirl[j], eq.eccentricity, eq.attitude_deg, eq.sommerfeld)
+
+    # kept on disk for a description, like stability_map (an assembled model may have been edited)
+    key = {"rotor": m.rotor.to_dict(), "model": m.kind, "range": [lo, hi], "band_hz": band_hz,
+           "n_grid": int(n_grid)}
+    return memoize("threshold_speed", key, compute, enabled=isinstance(rotor, Rotor))
 
 
 # ---------------------------------------------------------------------------------------------------------------
