@@ -72,7 +72,7 @@ from .landmarks import involving, landmarks
 from .newmark import NewmarkScheme
 from .regimes import CATEGORIES, KINDS, Regime, RegimeRow
 from .signal import component_sort_key
-from .sweeps import MIN_REVOLUTIONS, SOLVER_VERSION, Sweep, sweep
+from .sweeps import MIN_REVOLUTIONS, SOLVER_VERSION, Sweep, require_two_disc_rotor, sweep
 
 __all__ = ["ENV_SCHEDULER", "RunReport", "Study", "local_cluster", "onsets", "regime_table"]
 
@@ -331,12 +331,7 @@ class Study:
         chunk_speeds: int | None = None,
         folder: str | Path | None = None,
     ):
-        if not isinstance(rotor, Rotor):
-            raise InputError(f"Study: rotor is a {type(rotor).__name__}: allowed: a Rotor (load_rotor)")
-        if rotor.journal is None or len(rotor.unbalances) != 2:
-            raise InputError(f"Study: {rotor.name} has {len(rotor.unbalances)} unbalances and "
-                             f"{'a' if rotor.journal else 'no'} journal bearing: allowed: a rotor with a journal "
-                             "bearing and two unbalances (the discs)")
+        require_two_disc_rotor(rotor, "Study")
         speeds = np.asarray(list(speeds_rpm) if isinstance(speeds_rpm, range) else speeds_rpm, dtype=float)
         if speeds.ndim != 1 or speeds.size == 0 or not np.all(np.isfinite(speeds)) or np.any(speeds <= 0) \
                 or np.any(np.diff(speeds) <= 0):

@@ -39,11 +39,11 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from .description import Rotor, load_rotor
-from .errors import InputError, RotorlibError
+from .errors import RotorlibError
 from .newmark import TimeResult, integrate
 from .regimes import Regime, classify
 from .signal import Components, Spectrum, amplitude_spectrum, named_components
-from .sweeps import Sweep, reference_frequencies, sweep
+from .sweeps import Sweep, reference_frequencies, require_two_disc_rotor, sweep
 
 if TYPE_CHECKING:  # the numerics never import matplotlib
     from matplotlib.figure import Figure
@@ -116,7 +116,7 @@ class ExplorerSettings:
     @classmethod
     def default(cls, rotor: Rotor, speed_rpm: float = DEFAULT_SPEED_RPM) -> ExplorerSettings:
         """The rotor as described (its disc unbalances, journal clearance and viscosity) at ``speed_rpm``."""
-        _check_rotor(rotor)
+        require_two_disc_rotor(rotor, "explorer")
         u1, u2 = rotor.unbalances
         return cls(float(speed_rpm), (float(u1.me), float(u2.me)), float(u2.phase_deg - u1.phase_deg),
                    float(rotor.journal.clearance), float(rotor.journal.viscosity))
@@ -139,7 +139,7 @@ class ExplorerSettings:
         >>> [u.phase_deg for u in v.unbalances], v.journal.viscosity
         ([0.0, 180.0], 0.048)
         """
-        _check_rotor(base)
+        require_two_disc_rotor(base, "explorer")
         return base.with_unbalance(tuple(self.me), (0.0, float(self.phase_deg))).with_journal(
             clearance=self.clearance, viscosity=self.viscosity
         )
@@ -148,15 +148,6 @@ class ExplorerSettings:
         """One line: the configuration in the paper's units."""
         return (f"u1 = {self.me[0]:.3e} kg m, u2 = {self.me[1]:.3e} kg m, phase {self.phase_deg:g} deg, "
                 f"c = {self.clearance * 1e6:.3g} µm, η = {self.viscosity:.3g} Pa s")
-
-
-def _check_rotor(rotor: Rotor) -> None:
-    if not isinstance(rotor, Rotor):
-        raise InputError(f"explorer: got {type(rotor).__name__}: allowed: a Rotor (rotorlib.load_rotor)")
-    if rotor.journal is None or len(rotor.unbalances) != 2:
-        raise InputError(f"explorer: {rotor.name} has {len(rotor.unbalances)} unbalances and "
-                         f"{'a' if rotor.journal else 'no'} journal bearing: allowed: a rotor with a journal bearing "
-                         "and two disc unbalances (the paper's rig)")
 
 
 @dataclass

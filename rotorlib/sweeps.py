@@ -25,7 +25,8 @@ from .newmark import NewmarkScheme, _check_common, _initial_states, integrate_ba
 from .regimes import Regime, RegimeRow, classify, regime_table
 from .signal import Cascade, cascade, peak_to_peak
 
-__all__ = ["LOADING_CONDITIONS", "MIN_REVOLUTIONS", "Sweep", "loading_condition", "reference_frequencies", "sweep"]
+__all__ = ["LOADING_CONDITIONS", "MIN_REVOLUTIONS", "Sweep", "loading_condition", "reference_frequencies",
+           "require_two_disc_rotor", "sweep"]
 
 # Bump when a change to the numerics or to the saved format changes results: it is part of every cache key.
 SOLVER_VERSION = "newmark-2"
@@ -35,6 +36,30 @@ SOLVER_VERSION = "newmark-2"
 MIN_REVOLUTIONS = 16
 # Sect. 4 and Fig. 9: phases of the unbalances of discs 1 and 2 (deg); magnitudes u1 = u2 from the description
 LOADING_CONDITIONS = {1: (0.0, 0.0), 2: (0.0, 180.0)}
+
+
+def require_two_disc_rotor(rotor: Rotor, who: str) -> Rotor:
+    """Return ``rotor`` if it is shaped like the paper's rig (a journal bearing, two disc unbalances); else raise.
+
+    The studies over the phase between the two disc unbalances (:mod:`rotorlib.atlas`, :mod:`rotorlib.explorer`)
+    need that shape; ``who`` names the caller in the error.
+
+    Examples
+    --------
+    >>> from rotorlib import load_rotor
+    >>> try:
+    ...     require_two_disc_rotor(load_rotor("data/case1_friswell.toml"), "Study")
+    ... except InputError as err:
+    ...     print(str(err).split(": allowed")[0])
+    Study: Case 1: Friswell et al. (2010) Example 5.9.1 has 0 unbalances and no journal bearing
+    """
+    if not isinstance(rotor, Rotor):
+        raise InputError(f"{who}: got {type(rotor).__name__}: allowed: a Rotor (rotorlib.load_rotor)")
+    if rotor.journal is None or len(rotor.unbalances) != 2:
+        raise InputError(f"{who}: {rotor.name} has {len(rotor.unbalances)} unbalances and "
+                         f"{'a' if rotor.journal else 'no'} journal bearing: allowed: a rotor with a journal bearing "
+                         "and two disc unbalances (the paper's rig)")
+    return rotor
 
 
 def loading_condition(rotor: Rotor, condition: int, me: float | None = None) -> Rotor:

@@ -143,8 +143,13 @@ def test_bad_grid_is_refused(rig, kwargs, match):
 
 
 def test_rotor_needs_a_journal_and_two_discs(rig):
-    with pytest.raises(InputError, match="two unbalances"):
+    with pytest.raises(InputError, match=r"Study: .* has 1 unbalances and a journal bearing: allowed: a rotor with a "
+                                         r"journal bearing and two disc unbalances"):
         Study(rig.replace(unbalances=rig.unbalances[:1]), [1000.0], **TINY)
+    with pytest.raises(InputError, match="has 2 unbalances and no journal bearing"):
+        Study(rig.replace(journal=None), [1000.0], **TINY)
+    with pytest.raises(InputError, match=r"Study: got LinearModel: allowed: a Rotor \(rotorlib.load_rotor\)"):
+        Study(rl.build_model(rig, "lmm", "oil"), [1000.0], **TINY)
 
 
 # ------------------------------------------------------------------------------ the 2-worker local cluster

@@ -23,6 +23,7 @@ import numpy as np
 import pytest
 
 from rotorlib import integrate, load_rotor
+from rotorlib.errors import InputError
 from rotorlib.explorer import (
     CASCADE_SPEEDS,
     ExplorerFigure,
@@ -75,6 +76,14 @@ def test_variant_is_the_loading_condition(rig):
     assert [(u.node, u.me, u.phase_deg) for u in v.unbalances] == [(3, 2e-4, 0.0), (4, 3e-4, 180.0)]
     assert (v.journal.clearance, v.journal.viscosity) == (0.33e-3, 0.048)
     assert v.journal.diameter == rig.journal.diameter and v.journal.node == rig.journal.node
+
+
+def test_explorer_needs_a_journal_and_two_discs(rig):
+    with pytest.raises(InputError, match=r"explorer: .* has 0 unbalances and a journal bearing: allowed: a rotor "
+                                         r"with a journal bearing and two disc unbalances"):
+        ExplorerSettings.default(rig.replace(unbalances=()))
+    with pytest.raises(InputError, match="explorer: got str: allowed: a Rotor"):
+        ExplorerSettings.default(rig).rotor("data/rig.toml")
 
 
 def test_state_is_what_the_library_calls_give(rig, lc2_state):
