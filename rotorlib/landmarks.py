@@ -35,7 +35,7 @@ import numpy as np
 
 from .errors import InputError
 from .regimes import CATEGORIES, Regime, RegimeRow
-from .signal import component_coefficients, component_sort_key
+from .signal import component_coefficients, component_sort_key, mask_runs
 
 __all__ = ["Landmarks", "features_over", "involving", "landmarks", "response_peaks", "speed_ranges",
            "unstable_ranges"]
@@ -102,18 +102,7 @@ def speed_ranges(speeds_rpm: Sequence[float] | np.ndarray, mask: Sequence[bool] 
     """
     m = np.asarray(mask, dtype=bool)
     s = _speeds(speeds_rpm, m.size, "speed_ranges")
-    out = []
-    i = 0
-    while i < s.size:
-        if not m[i]:
-            i += 1
-            continue
-        j = i
-        while j + 1 < s.size and m[j + 1]:
-            j += 1
-        out.append((float(s[i]), float(s[j])))
-        i = j + 1
-    return out
+    return [(float(s[i]), float(s[j])) for i, j in mask_runs(m)]
 
 
 def features_over(speeds_rpm: Sequence[float] | np.ndarray, regimes: Sequence[Regime | None],

@@ -30,6 +30,7 @@ from .signal import (
     broadband_fraction,
     component_coefficients,
     component_sort_key,
+    mask_runs,
     named_components,
     poincare_section,
 )
@@ -462,14 +463,7 @@ def whirl_or_whip(
             return "whip"
         return "whirl" if whirl_band[0] <= sub[i] / fr[i] <= whirl_band[1] else None
 
-    i = 0
-    while i < s.size:
-        if not unstable[i]:
-            i += 1
-            continue
-        j = i
-        while j + 1 < s.size and unstable[j + 1]:
-            j += 1
+    for i, j in mask_runs(unstable):
         for k in range(i, j + 1):
             sides = [(max(i, k - halfwidth), k), (k, min(j, k + halfwidth))]
             elasticity = [
@@ -488,7 +482,6 @@ def whirl_or_whip(
             ):
                 label = "whirl"
             labels[k] = label if label is not None else per_speed(k)
-        i = j + 1
     return labels
 
 

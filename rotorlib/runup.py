@@ -71,7 +71,7 @@ from .newmark import (
     _default_dofs,
     _journal_newton,
 )
-from .signal import amplitude_spectrum
+from .signal import amplitude_spectrum, mask_runs
 
 __all__ = [
     "RunResult",
@@ -894,18 +894,10 @@ class WhipSpeeds:
 def _runs(idx: np.ndarray, whip: np.ndarray, speed: np.ndarray, amp: np.ndarray, thr: float):
     """(start, end) speeds of each run of whipping windows among ``idx`` (in time order)."""
     out = []
-    i = 0
-    while i < idx.size:
-        if not whip[idx[i]]:
-            i += 1
-            continue
-        j = i
-        while j + 1 < idx.size and whip[idx[j + 1]]:
-            j += 1
+    for i, j in mask_runs(whip[idx]):
         a = float(speed[idx[i]]) if i == 0 else _crossing(speed, amp, thr, idx[i - 1], idx[i])
         b = float(speed[idx[j]]) if j == idx.size - 1 else _crossing(speed, amp, thr, idx[j + 1], idx[j])
         out.append((a, b))
-        i = j + 1
     return tuple(out)
 
 

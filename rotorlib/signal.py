@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import functools
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from typing import NamedTuple
 
@@ -52,6 +53,7 @@ __all__ = [
     "component_name",
     "component_sort_key",
     "find_peaks",
+    "mask_runs",
     "name_peaks",
     "named_components",
     "observed_modes",
@@ -427,6 +429,21 @@ def peak_to_peak(x: np.ndarray) -> np.ndarray | float:
     a = _samples(x, "peak_to_peak")
     p = np.ptp(a, axis=-1)
     return float(p) if a.ndim == 1 else p
+
+
+def mask_runs(mask: Sequence[bool] | np.ndarray) -> list[tuple[int, int]]:
+    """``(first, last)`` index of each run of consecutive True values of a 1-D mask, in order.
+
+    Examples
+    --------
+    >>> mask_runs([False, True, True, False, True])
+    [(1, 2), (4, 4)]
+    >>> mask_runs([])
+    []
+    """
+    m = np.asarray(mask, dtype=bool).ravel()
+    edges = np.flatnonzero(np.diff(np.concatenate(([0], m.astype(np.int8), [0]))))
+    return [(int(a), int(b) - 1) for a, b in zip(edges[::2], edges[1::2], strict=True)]
 
 
 def poincare_section(x: np.ndarray, samples_per_rev: int, offset: int = 0) -> np.ndarray:
