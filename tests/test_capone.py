@@ -58,6 +58,16 @@ def gauss(n: int) -> tuple[np.ndarray, np.ndarray]:
     return np.polynomial.legendre.leggauss(n)
 
 
+def film_nodes(x, y, dx, dy, n):
+    """``X = x - 2 y'``, ``Y = y + 2 x'``, and Gauss-Legendre nodes (cos, sin of the angle) and weights on the
+    positive (pi-film) part of the bearing."""
+    X, Y = x - 2 * dy, y + 2 * dx
+    lo, hi = positive_interval(X, Y)
+    t, w = gauss(n)
+    th = 0.5 * (hi - lo) * t + 0.5 * (hi + lo)
+    return X, Y, np.cos(th), np.sin(th), 0.5 * (hi - lo) * w
+
+
 def reference_force(x, y, dx, dy, n=400):
     """Force over sigma: Gauss-Legendre quadrature of the pi-film pressure on its positive half.
 
@@ -65,12 +75,7 @@ def reference_force(x, y, dx, dy, n=400):
     converges geometrically; ``H >= 0.1`` for e <= 0.9 and 400 points reach rounding (checked in
     ``test_reference_quadrature_is_converged``).
     """
-    X, Y = x - 2 * dy, y + 2 * dx
-    lo, hi = positive_interval(X, Y)
-    t, w = gauss(n)
-    th = 0.5 * (hi - lo) * t + 0.5 * (hi + lo)
-    w = 0.5 * (hi - lo) * w
-    c, s = np.cos(th), np.sin(th)
+    X, Y, c, s, w = film_nodes(x, y, dx, dy, n)
     p = (Y * c - X * s) / (1 - x * c - y * s) ** 3
     return np.array([-2 * np.sum(w * p * c), -2 * np.sum(w * p * s)])
 
@@ -81,12 +86,7 @@ def reference_jacobian(x, y, dx, dy, n=400):
     The integrand vanishes at both ends of the positive interval, so the moving ends add nothing
     (Leibniz rule) except at w = 0.
     """
-    X, Y = x - 2 * dy, y + 2 * dx
-    lo, hi = positive_interval(X, Y)
-    t, w = gauss(n)
-    th = 0.5 * (hi - lo) * t + 0.5 * (hi + lo)
-    w = 0.5 * (hi - lo) * w
-    c, s = np.cos(th), np.sin(th)
+    X, Y, c, s, w = film_nodes(x, y, dx, dy, n)
     H = 1 - x * c - y * s
     m = np.array([c, s])  # (2, n)
     pw = Y * c - X * s
