@@ -19,11 +19,15 @@ each task returns a hash of the rotorlib source it ran and the client refuses re
 
 **Persistence.** The study folder holds ``manifest.json`` (the grid and every setting) and ``chunks/<key>.npz``,
 one file per completed chunk, named by the hash of every input of that chunk (:func:`rotorlib.cache.input_key`: the
-rotor variant, speeds, settings, ``SOLVER_VERSION`` and a hash of the classifier's source) and
-written atomically (temporary file + :func:`os.replace`) as soon as its task finishes. :meth:`Study.run` skips the
-chunks whose file exists, so an interrupted study resumes where it stopped, and a killed run never leaves a
-half-written chunk (at most an ignored ``*.tmp``). :meth:`Study.dataset` assembles one labelled
-:class:`xarray.Dataset`; :meth:`Study.to_netcdf` writes it atomically.
+rotor variant, speeds, settings and :func:`rotorlib.cache.source_key` of this module, i.e. the code of the sweep,
+the solver and the classifier it imports) and written atomically (temporary file + :func:`os.replace`) as soon as
+its task finishes. :meth:`Study.run` skips the chunks whose file can be read and holds its key, so an interrupted
+study resumes where it stopped, a killed run never leaves a half-written chunk (at most an ignored ``*.tmp``), a
+damaged chunk file is recomputed and replaced (with a :class:`~rotorlib.errors.CacheWarning` naming it), and after
+a change to the numerics every chunk is recomputed (the folder stays the study's: its key is the grid's, not the
+code's). A folder that cannot be written warns once; the chunks are then kept in memory, for :meth:`Study.dataset`
+of the same object. :meth:`Study.dataset` assembles one labelled :class:`xarray.Dataset`; :meth:`Study.to_netcdf`
+writes it atomically.
 
 **Reading it.** A line of the atlas is a run-up at one value of the other parameters. :func:`regime_table` gives
 the paper's Table 5 rows of one line; :func:`onsets` the turning points (:func:`rotorlib.landmarks.landmarks`,
@@ -46,8 +50,6 @@ like a notebook does.
 from __future__ import annotations
 
 import contextlib
-import functools
-import hashlib
 import itertools
 import json
 import math
@@ -65,23 +67,33 @@ from typing import Any
 import numpy as np
 
 from . import paths
-from .cache import atomic_save_npz, atomic_write_bytes, input_key
+from .cache import (
+    atomic_save_npz,
+    atomic_write_bytes,
+    enabled,
+    input_key,
+    read_entry,
+    source_hash,
+    source_key,
+    write_entry,
+)
 from .description import Rotor, rotor_from_plain
 from .errors import InputError, RotorlibError
 from .landmarks import involving, landmarks
 from .newmark import NewmarkScheme
 from .regimes import CATEGORIES, KINDS, Regime, RegimeRow
 from .signal import component_sort_key
-from .sweeps import MIN_REVOLUTIONS, SOLVER_VERSION, Sweep, require_two_disc_rotor, sweep
+from .sweeps import MIN_REVOLUTIONS, Sweep, require_two_disc_rotor, sweep
 
 __all__ = ["ENV_SCHEDULER", "RunReport", "Study", "local_cluster", "onsets", "regime_table"]
 
-# Bump when a change here changes what a chunk file holds: it is part of every chunk key.
-ATLAS_VERSION = "atlas-1"
 ENV_SCHEDULER = "ROTORLIB_DASK_SCHEDULER"
 # Speeds per chunk when not given: sweep's own batch size; small enough for load balance and fine-grained resume,
 # large enough that the per-task cost (model, static equilibria, reference modes, scheduling) stays below 2 %.
 CHUNK_SPEEDS = 24
+# Seconds Study.run waits for a cluster's first worker before refusing it (workers of a local cluster start in a
+# few seconds; remote ones that are started by hand may need the argument raised)
+WORKER_TIMEOUT_S = 30.0
 
 # Codes of the dataset (legends in the variables' flag_values / flag_meanings, CF style); -1: no regime (status)
 KIND_CODES = {k: i for i, k in enumerate(KINDS)}
@@ -102,26 +114,6 @@ _AXES = (
 # --------------------------------------------------------------------------------------------------------------
 # Plain data <-> Rotor
 # --------------------------------------------------------------------------------------------------------------
-@functools.cache
-def _classifier_hash() -> str:
-    """SHA-256 of the source of the reduction to regimes (regimes.py, signal.py), part of every chunk key.
-
-    The integration is covered by ``SOLVER_VERSION`` (the sweep cache's convention); the classifier has no version
-    number, and a chunk file holds its verdicts, so a change there must change the keys.
-    """
-    here = Path(__file__).resolve().parent
-    return hashlib.sha256(b"".join((here / f).read_bytes() for f in ("regimes.py", "signal.py"))).hexdigest()
-
-
-@functools.cache
-def _source_hash() -> str:
-    """SHA-256 of the rotorlib source this process imports (a worker running other code is refused)."""
-    h = hashlib.sha256()
-    for f in sorted(Path(__file__).resolve().parent.glob("*.py")):
-        h.update(f.name.encode() + b"\0" + f.read_bytes() + b"\0")
-    return h.hexdigest()
-
-
 # --------------------------------------------------------------------------------------------------------------
 # The task: one chunk, reduced inside the worker
 # --------------------------------------------------------------------------------------------------------------
@@ -196,7 +188,7 @@ def _run_chunk(spec: dict[str, Any]) -> dict[str, Any]:
         "newton_mean": s.newton_mean.tolist(),
         "fn_ref_hz": list(s.fn_ref_hz),
         "worker": {"host": socket.gethostname(), "pid": os.getpid(), "rotorlib": str(Path(__file__).parent),
-                   "source": _source_hash(), "solver": SOLVER_VERSION, "atlas": ATLAS_VERSION,
+                   "source": source_hash(),
                    "numba_threads": threads_in_task, "numba_pool": numba.config.NUMBA_NUM_THREADS,
                    "seconds": time.perf_counter() - t0,
                    "cpu_seconds": time.thread_time() - cpu0},
@@ -294,6 +286,9 @@ class Study:
     folder
         Study folder; default ``rotorlib.paths.CACHE / "atlas" / <first 16 digits of the study key>``, so that the
         same study resumes by itself. A folder holds one study.
+    cache
+        With the default folder: False (or ``ROTORLIB_NO_CACHE`` set) keeps the chunks in memory only, nothing read
+        from or written to the cache. A folder given is always used.
 
     Examples
     --------
@@ -330,6 +325,7 @@ class Study:
         contact_eccentricity: float = 1.0,
         chunk_speeds: int | None = None,
         folder: str | Path | None = None,
+        cache: bool = True,
     ):
         require_two_disc_rotor(rotor, "Study")
         speeds = np.asarray(list(speeds_rpm) if isinstance(speeds_rpm, range) else speeds_rpm, dtype=float)
@@ -381,24 +377,30 @@ class Study:
         self.chunk_speeds = chunk_speeds
         self._specs: dict[str, dict[str, Any]] = {}
         self.chunks: list[Chunk] = []
+        code = source_key(__name__)  # the sweep, the solver and the classifier: a chunk's numbers depend on them
         for idx in itertools.product(*(range(len(self.values[a])) for a in axes)):
             at = dict(zip(axes, idx, strict=True))
             p = {name: self.values[name][at.get(name, 0)] for name, _, _ in _AXES}
             variant = rotor.with_unbalance((p["me"], p["me"]), (0.0, p["phase_deg"]))
             variant = variant.with_journal(clearance=p["clearance"], viscosity=p["viscosity"])
             for sl in self._slices:
-                spec = {"atlas": ATLAS_VERSION, "solver": SOLVER_VERSION, "classifier": _classifier_hash(),
-                        "rotor": variant.to_dict(),
+                spec = {"code": code, "rotor": variant.to_dict(),
                         "speeds_rpm": speeds[sl].tolist(), "dofs": list(self.dofs), **self.settings}
                 key = input_key(spec)
                 self._specs[key] = {**spec, "key": key}
                 self.chunks.append(Chunk(key, idx, p, sl))
+        self._by_key = {c.key: c for c in self.chunks}
         if len(self._specs) != len(self.chunks):  # two grid points giving one rotor: cannot happen with distinct values
             raise InputError("Study: two chunks have the same inputs: allowed: distinct grid values")
-        self.key = input_key({"atlas": ATLAS_VERSION, "solver": SOLVER_VERSION, "rotor": rotor.to_dict(),
-                              "speeds_rpm": speeds.tolist(), "dims": list(self.dims), "values": self.values,
-                              "chunks": [c.key for c in self.chunks], **self.settings})
+        # the grid's key, not the code's: after an edit of the numerics the study keeps its folder, and its chunks,
+        # whose keys hold the code, are recomputed
+        self.key = input_key({"rotor": rotor.to_dict(), "speeds_rpm": speeds.tolist(), "dims": list(self.dims),
+                              "values": self.values, "slices": [[sl.start, sl.stop] for sl in self._slices],
+                              **self.settings})
         self.folder = Path(folder) if folder is not None else paths.CACHE / "atlas" / self.key[:16]
+        # chunk files are read and written unless the study lives in the cache and the cache is off
+        self._files = folder is not None or enabled(cache)
+        self._held: dict[str, dict[str, Any]] = {}  # chunks computed but not written (folder off or unwritable)
 
     # ---------------------------------------------------------------------------------------------- files
     def chunk_path(self, chunk: Chunk | str) -> Path:
@@ -406,12 +408,40 @@ class Study:
         key = chunk.key if isinstance(chunk, Chunk) else chunk
         return self.folder / "chunks" / f"{key}.npz"
 
+    def _read_chunk(self, path: Path) -> dict[str, Any]:
+        """Every array and the metadata of a chunk file (all read: a damaged member fails its zip checksum)."""
+        with np.load(path, allow_pickle=False) as z:
+            entry = {k: z[k] for k in z.files}
+        entry["meta"] = json.loads(str(entry["meta"]))
+        return entry
+
+    def _chunk_key(self, entry: dict[str, Any]) -> str:
+        """The key a chunk entry holds (another key if its speeds are not that chunk's)."""
+        key = entry["meta"]["key"]
+        chunk = self._by_key.get(key)
+        if chunk is None or not np.array_equal(entry["speeds_rpm"], self.speeds_rpm[chunk.speeds]):
+            return f"other speeds than chunk {str(key)[:16]}"
+        return key
+
+    def _entries(self) -> dict[str, dict[str, Any]]:
+        """The completed chunks, by key: those held in memory, and the chunk files that can be read and hold their
+        key (a damaged or foreign file is named in a CacheWarning and left to be recomputed)."""
+        found = dict(self._held)
+        if self._files:
+            for c in self.chunks:
+                if c.key not in found:
+                    entry = read_entry(self.chunk_path(c), self._read_chunk, self._chunk_key)
+                    if entry is not None:
+                        found[c.key] = entry
+        return found
+
     def missing(self) -> list[Chunk]:
-        """The chunks whose file is not on disk yet."""
-        return [c for c in self.chunks if not self.chunk_path(c).exists()]
+        """The chunks not computed yet: no file (or a damaged one, warned about), and not held in memory."""
+        done = self._entries()
+        return [c for c in self.chunks if c.key not in done]
 
     def _manifest(self) -> dict[str, Any]:
-        return {"atlas": ATLAS_VERSION, "solver": SOLVER_VERSION, "study_key": self.key,
+        return {"code": source_key(__name__), "study_key": self.key,
                 "rotor": self.rotor.to_dict(), "dims": list(self.dims), "speeds_rpm": self.speeds_rpm.tolist(),
                 "values": self.values, "settings": self.settings, "dofs": list(self.dofs),
                 "chunk_speeds": self.chunk_speeds,
@@ -420,36 +450,40 @@ class Study:
 
     def _write_manifest(self) -> None:
         path = self.folder / "manifest.json"
-        if path.exists():
+        manifest = self._manifest()
+        if path.is_file():
             try:
-                other = json.loads(path.read_text(encoding="utf-8")).get("study_key")
-            except (OSError, ValueError):
-                other = None
-            if other == self.key:
-                return
-            raise InputError(f"Study: {self.folder} holds another study (key {str(other)[:16]}, this one "
-                             f"{self.key[:16]}): allowed: a new or empty folder, or this study's own folder")
-        atomic_write_bytes(path, json.dumps(self._manifest(), indent=1).encode())
+                old = json.loads(path.read_text(encoding="utf-8"))
+                other = old.get("study_key")
+            except (OSError, ValueError, AttributeError):
+                old = other = None
+            if other != self.key:
+                raise InputError(f"Study: {self.folder} holds another study (key {str(other)[:16]}, this one "
+                                 f"{self.key[:16]}): allowed: a new or empty folder, or this study's own folder")
+            if old == manifest:
+                return  # rewritten when the code, hence the chunk keys, changed
+        write_entry(path, lambda p: atomic_write_bytes(p, json.dumps(manifest, indent=1).encode()), self.folder)
 
     def _store(self, chunk: Chunk, res: dict[str, Any]) -> None:
         if res["key"] != chunk.key or not np.array_equal(res["speeds_rpm"], self.speeds_rpm[chunk.speeds]):
             raise RotorlibError(f"atlas: the result for chunk {chunk.key[:16]} is not that chunk's")
         w = res["worker"]
-        if w["source"] != _source_hash():
+        if w["source"] != source_hash():
             raise RotorlibError(
                 f"atlas: worker {w['host']}:{w['pid']} runs rotorlib from {w['rotorlib']} (source "
-                f"{w['source'][:12]}), the client {Path(__file__).parent} (source {_source_hash()[:12]}): "
+                f"{w['source'][:12]}), the client {Path(__file__).parent} (source {source_hash()[:12]}): "
                 "allowed: workers that import the same rotorlib as the client (install it there, or set PYTHONPATH)")
         meta = {k: res[k] for k in ("key", "features", "error", "fn_ref_hz", "worker")}
         meta["params"] = chunk.params
-        atomic_save_npz(
-            self.chunk_path(chunk),
-            speeds_rpm=np.asarray(res["speeds_rpm"], dtype=float),
-            **{k: np.asarray(res[k], dtype=np.int8) for k in ("kind", "category", "period", "status")},
-            **{k: np.asarray(res[k], dtype=float) for k in ("sub_hz", "sub_amplitude", "fn1_hz", "fn2_hz",
-                                                            "peak_to_peak", "newton_mean")},
-            meta=np.array(json.dumps(meta)),
-        )
+        arrays = {"speeds_rpm": np.asarray(res["speeds_rpm"], dtype=float),
+                  **{k: np.asarray(res[k], dtype=np.int8) for k in ("kind", "category", "period", "status")},
+                  **{k: np.asarray(res[k], dtype=float) for k in ("sub_hz", "sub_amplitude", "fn1_hz", "fn2_hz",
+                                                                  "peak_to_peak", "newton_mean")}}
+        written = self._files and write_entry(
+            self.chunk_path(chunk), lambda p: atomic_save_npz(p, **arrays, meta=np.array(json.dumps(meta))),
+            self.folder)
+        if not written:  # the cache is off or the folder cannot be written: keep it for dataset() (warned once)
+            self._held[chunk.key] = {**arrays, "meta": meta}
 
     # ------------------------------------------------------------------------------------------------ run
     def run(
@@ -459,8 +493,9 @@ class Study:
         n_workers: int | None = None,
         progress: bool | None = None,
         on_chunk: Callable[[int, int, str], None] | None = None,
+        worker_timeout_s: float = WORKER_TIMEOUT_S,
     ) -> RunReport:
-        """Compute the chunks that are not on disk yet, writing each as soon as it finishes.
+        """Compute the chunks that are not done yet (:meth:`missing`), writing each as soon as it finishes.
 
         Parameters
         ----------
@@ -475,6 +510,8 @@ class Study:
             Show a progress bar over chunks (default: when 8 chunks or more are to be computed).
         on_chunk
             Called as ``on_chunk(done, total, key)`` after each chunk file is written.
+        worker_timeout_s
+            A Dask cluster with no worker after this many seconds is refused with a RotorlibError (default 30).
 
         Returns
         -------
@@ -487,8 +524,10 @@ class Study:
         it used to stop every task at its first numba compilation ("Scripts" in :mod:`rotorlib.atlas` says why and
         what the task does about it).
         """
-        self.folder.mkdir(parents=True, exist_ok=True)
-        self._write_manifest()
+        if not (isinstance(worker_timeout_s, int | float) and 0 < worker_timeout_s < math.inf):
+            raise InputError(f"Study.run: worker_timeout_s = {worker_timeout_s!r}: allowed: a number of seconds > 0")
+        if self._files:
+            self._write_manifest()
         todo = self.missing()
         skipped = [c.key for c in self.chunks if c not in todo]
         token = uuid.uuid4().hex[:8]
@@ -527,6 +566,7 @@ class Study:
                 with _connect(scheduler, n_workers) as client:
                     from distributed import as_completed
 
+                    _wait_for_workers(client, worker_timeout_s)
                     _check_cluster(client)
                     t0 = time.perf_counter()
                     futures = [client.submit(_run_chunk, self._specs[c.key], key=f"atlas-{c.key[:16]}-{token}",
@@ -561,11 +601,13 @@ class Study:
         Parameters
         ----------
         partial
-            Assemble what is on disk, marking the rest ``status = -1`` (default: refuse an unfinished study).
+            Assemble what is computed, marking the rest ``status = -1`` (default: refuse an unfinished study). A
+            damaged chunk file counts as not computed (a CacheWarning names it; :meth:`run` recomputes it).
         """
         import xarray as xr
 
-        missing = self.missing()
+        entries = self._entries()
+        missing = [c for c in self.chunks if c.key not in entries]
         if missing and not partial:
             raise InputError(f"Study.dataset: {len(missing)} of {len(self.chunks)} chunks are not computed in "
                              f"{self.folder}: allowed: after run(), or with partial=True")
@@ -577,18 +619,15 @@ class Study:
         strings = {k: np.full(shape, "", dtype=object) for k in ("features", "error")}
         fn_ref = None
         for c in self.chunks:
-            path = self.chunk_path(c)
-            if not path.exists():
+            if c.key not in entries:
                 continue
-            with np.load(path, allow_pickle=False) as z:
-                meta = json.loads(str(z["meta"]))
-                if meta["key"] != c.key or not np.array_equal(z["speeds_rpm"], self.speeds_rpm[c.speeds]):
-                    raise RotorlibError(f"atlas: {path} does not hold chunk {c.key[:16]}: remove it and run again")
-                at = (c.speeds, *c.index)
-                for k in ints:
-                    ints[k][at] = z[k]
-                for k in floats:
-                    floats[k][at] = z[k]
+            z = entries[c.key]
+            meta = z["meta"]
+            at = (c.speeds, *c.index)
+            for k in ints:
+                ints[k][at] = z[k]
+            for k in floats:
+                floats[k][at] = z[k]
             for k in strings:
                 strings[k][at] = meta[k]
             fn_ref = fn_ref or meta["fn_ref_hz"]
@@ -637,8 +676,7 @@ class Study:
             "journal_node": self.rotor.journal.node,
             "fn1_ref_hz": float(fn_ref[0]),
             "fn2_ref_hz": float(fn_ref[1]),
-            "solver": SOLVER_VERSION,
-            "atlas": ATLAS_VERSION,
+            "code": source_key(__name__),
             "study_key": self.key,
             "complete": int(not missing),
             **{k: v for k, v in self.settings.items()},
@@ -702,9 +740,9 @@ def _check_cluster(client: Any) -> None:
     The scheduler unpickles the tasks too (it needs ``rotorlib.atlas`` importable), the workers run them. A worker
     that joins later is still checked, chunk by chunk, by :meth:`Study._store`.
     """
-    here = _source_hash()
+    here = source_hash()
     try:
-        found = {"scheduler": client.run_on_scheduler(_source_hash), **client.run(_source_hash)}
+        found = {"scheduler": client.run_on_scheduler(source_hash), **client.run(source_hash)}
     except Exception as exc:
         raise RotorlibError(f"atlas: the Dask cluster at {client.scheduler.address} cannot run rotorlib ({exc}): "
                             "allowed: a scheduler and workers that import the same rotorlib as the client "
@@ -737,8 +775,18 @@ def _connect(scheduler: Any, n_workers: int | None) -> Iterator[Any]:
         raise RotorlibError(f"atlas: cannot reach the Dask scheduler at {scheduler!r} ({exc}): allowed: the "
                             f"address of a running scheduler (argument or ${ENV_SCHEDULER})") from exc
     with client:
-        client.wait_for_workers(1, timeout=60)
         yield client
+
+
+def _wait_for_workers(client: Any, timeout_s: float) -> None:
+    """Refuse a cluster that has no worker after ``timeout_s`` seconds (its tasks would wait for one forever)."""
+    try:
+        client.wait_for_workers(1, timeout=timeout_s)
+    except TimeoutError:
+        address = client.scheduler.address
+        raise RotorlibError(f"atlas: the Dask cluster at {address} has no worker after {timeout_s:g} s: allowed: a "
+                            f"cluster with workers (start them with: dask worker {address} --nworkers N --nthreads "
+                            "1), or a longer Study.run(worker_timeout_s=...)") from None
 
 
 # --------------------------------------------------------------------------------------------------------------

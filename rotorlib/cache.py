@@ -1,24 +1,39 @@
-"""On-disk cache of expensive results, keyed by a hash of every input, written atomically.
+"""On-disk cache of expensive results: keyed by every input and by the code that computes them, checked on load.
 
-A key is the SHA-256 of the canonical JSON of a dictionary of inputs (floats written with ``repr``, so two inputs
-differing in the last bit get different keys). A result is written to a temporary file in the cache folder and
-moved into place with :func:`os.replace`, so a reader sees either the whole file or none, even if the writer is
-killed midway.
+**Keys.** A key is the SHA-256 of the canonical JSON of a dictionary of inputs (:func:`input_key`; floats written
+with ``repr``, so two inputs differing in the last bit get different keys). Every cached result's inputs include
+:func:`source_key` of the module that computes it: a hash of that module's code and of every rotorlib module it
+imports, directly or through others, read from their ``import`` statements (:func:`source_modules`). Editing the
+numerics (``capone.py``, ``newmark.py``...) changes the key of every result that depends on them; editing a module
+they do not import (the plotting modules) or a docstring or comment (the hash reads the syntax tree, without
+docstrings) keeps them.
 
-Two kinds of entries: sweeps (time series, ``.npz``, keyed by their inputs and the solver version; see
-:mod:`rotorlib.sweeps`) and :func:`memoize`'d reduced results of the notebooks' longer studies (any picklable
-object, keyed by their inputs **and a hash of rotorlib's source**, so that any change to the code recomputes them).
+**Entries** are written to a temporary file in the cache folder and moved into place with :func:`os.replace`, so a
+reader sees a whole file or none, even if the writer is killed midway. Each entry holds its own key: sweeps
+(:mod:`rotorlib.sweeps`) and run-ups (:mod:`rotorlib.runup`) their inputs, ``.npz`` files whose members carry zip
+CRC-32 checksums; :func:`memoize`'d results (any picklable object, ``.pkl``) the key and a SHA-256 of the pickle. On
+load the entry's key is compared with the one asked for (:func:`read_entry`): an entry that cannot be read, fails
+its checksum or holds another key is recomputed and replaced, with a :class:`~rotorlib.errors.CacheWarning` naming
+the file. The atlas (:mod:`rotorlib.atlas`) keeps its chunk files the same way.
+
+**No cache.** A cache folder that cannot be created or written (``ROTORLIB_CACHE`` pointing at a file, a read-only
+folder, a full disk) gives one :class:`~rotorlib.errors.CacheWarning` per folder and process; the results are then
+computed and returned, not kept. Every cached function takes ``cache=False`` to neither read nor write, and the
+environment variable ``ROTORLIB_NO_CACHE=1`` does that for all of them (:mod:`rotorlib.paths`).
+
 Cache files are this machine's own products: never load a cache folder from an untrusted source (pickle).
 """
 
 from __future__ import annotations
 
+import ast
 import functools
 import hashlib
 import json
 import os
 import pickle
 import tempfile
+import warnings
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any, TypeVar
@@ -26,10 +41,19 @@ from typing import Any, TypeVar
 import numpy as np
 
 from . import paths
+from .errors import CacheWarning, InputError
 
-__all__ = ["atomic_save_npz", "atomic_write_bytes", "cache_path", "input_key", "memoize", "source_hash"]
+__all__ = ["atomic_save_npz", "atomic_write_bytes", "cache_path", "enabled", "input_key", "memoize", "read_entry",
+           "source_hash", "source_key", "source_modules", "write_entry"]
 
 T = TypeVar("T")
+
+_PACKAGE_DIR = Path(__file__).resolve().parent
+_PACKAGE = __name__.rpartition(".")[0]  # "rotorlib"
+# header of a memoized entry: magic, then the key and the SHA-256 of the pickle that follows, one line each
+_MEMO_MAGIC = b"rotorlib-memo-1\n"
+# cache folders found unusable in this process: each is warned about once
+_UNUSABLE: set[str] = set()
 
 
 def _canonical(obj: Any) -> Any:
@@ -60,15 +84,215 @@ def input_key(inputs: dict[str, Any]) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def cache_path(kind: str, key: str) -> Path:
-    """Where a result of this kind and key lives (the folder is created)."""
+# ---------------------------------------------------------------------------------------------------------------
+# The code a result depends on
+# ---------------------------------------------------------------------------------------------------------------
+def _all_modules() -> list[str]:
+    return sorted(f.stem for f in _PACKAGE_DIR.glob("*.py"))
+
+
+def _short(name: str) -> str:
+    """``"rotorlib.sweeps"`` or ``"sweeps"`` -> ``"sweeps"`` (refusing a name that is not a rotorlib module)."""
+    short = name.removeprefix(_PACKAGE + ".")
+    if short == _PACKAGE:
+        short = "__init__"
+    if not (_PACKAGE_DIR / f"{short}.py").is_file():
+        raise InputError(f"source_modules: {name!r} is not a module of {_PACKAGE}: allowed: one of "
+                         f"{', '.join(_all_modules())}")
+    return short
+
+
+@functools.cache
+def _analysed(name: str) -> tuple[frozenset[str], str]:
+    """Module ``name``'s rotorlib imports (anywhere in its code, inside functions too), and its code for the hash.
+
+    The code is the syntax tree without docstrings: comments, layout and docstrings are not code, so editing them
+    keeps the cached results. Read once per process (one parse), so that the key describes the code this process
+    imported, not a later edit of the file.
+    """
+    tree = ast.parse((_PACKAGE_DIR / f"{name}.py").read_bytes(), filename=f"{name}.py")
+    found: set[str] = set()
+
+    def add(target: str, names: list[str]) -> None:
+        if target:  # from .x import a, b / from rotorlib.x import a
+            found.add(target.split(".")[0])
+            return
+        for n in names:  # from . import x: a module, or a name of the package's __init__
+            found.add(n if (_PACKAGE_DIR / f"{n}.py").is_file() else "__init__")
+
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            names = [a.name for a in node.names]
+            if node.level == 1:
+                add(node.module or "", names)
+            elif node.level == 0 and node.module and node.module.split(".")[0] == _PACKAGE:
+                add(node.module.partition(".")[2], names)
+        elif isinstance(node, ast.Import):
+            for a in node.names:
+                head, _, rest = a.name.partition(".")
+                if head == _PACKAGE:
+                    found.add(rest.split(".")[0] if rest else "__init__")
+        elif isinstance(node, ast.Module | ast.ClassDef | ast.FunctionDef | ast.AsyncFunctionDef):
+            body = node.body
+            if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) \
+                    and isinstance(body[0].value.value, str):
+                node.body = body[1:] or [ast.Pass()]
+    return frozenset(found - {name}), ast.dump(tree)
+
+
+def _imports(name: str) -> frozenset[str]:
+    return _analysed(name)[0]
+
+
+def _module_code(name: str) -> str:
+    """Module ``name``'s code as :func:`source_key` hashes it (tests replace it to simulate an edit)."""
+    return _analysed(name)[1]
+
+
+def source_modules(*roots: str) -> tuple[str, ...]:
+    """The rotorlib modules whose code a result of the ``roots`` modules depends on: those, and what they import.
+
+    Read from the ``import`` statements (all of them, including those inside functions), followed through the
+    modules imported; sorted. With no root, every module of the package.
+
+    Examples
+    --------
+    >>> mods = source_modules("rotorlib.newmark")
+    >>> mods[:4], "capone" in mods, "plots" in mods
+    (('capone', 'description', 'errors', 'fem'), True, False)
+    """
+    if not roots:
+        return tuple(_all_modules())
+    todo = [_short(r) for r in roots]
+    seen: set[str] = set()
+    while todo:
+        m = todo.pop()
+        if m not in seen:
+            seen.add(m)
+            todo.extend(_imports(m))
+    return tuple(sorted(seen))
+
+
+def source_key(*roots: str) -> str:
+    """SHA-256 of the code of :func:`source_modules` of ``roots`` (module names and code, docstrings left out).
+
+    Part of every cached result's key, so that a change to the numerics it depends on recomputes it.
+
+    Examples
+    --------
+    >>> source_key("rotorlib.sweeps") == source_key("sweeps") != source_key("rotorlib.stability")
+    True
+    """
+    h = hashlib.sha256()
+    for m in source_modules(*roots):
+        h.update(m.encode() + b"\0" + _module_code(m).encode() + b"\0")
+    return h.hexdigest()
+
+
+@functools.cache
+def source_hash() -> str:
+    """SHA-256 of every rotorlib source file, byte for byte (names, contents): "the same rotorlib" (atlas workers)."""
+    h = hashlib.sha256()
+    for f in sorted(_PACKAGE_DIR.glob("*.py")):
+        h.update(f.name.encode() + b"\0" + f.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Reading and writing entries
+# ---------------------------------------------------------------------------------------------------------------
+def enabled(cache: bool) -> bool:
+    """Whether a cached function called with ``cache`` uses the cache (not when ``ROTORLIB_NO_CACHE`` is set).
+
+    Examples
+    --------
+    >>> enabled(False), enabled(True) == (not paths.NO_CACHE)
+    (False, True)
+    """
+    return bool(cache) and not paths.NO_CACHE
+
+
+def _unusable(folder: Path, exc: OSError) -> None:
+    """Warn, once per folder and process, that ``folder`` cannot be used as a cache."""
+    name = str(Path(folder).absolute())
+    if name in _UNUSABLE:
+        return
+    _UNUSABLE.add(name)
+    why = " ".join(str(exc).split())
+    warnings.warn(f"rotorlib cache folder {name} cannot be used ({type(exc).__name__}: {why}): results are computed "
+                  "and not kept; set ROTORLIB_CACHE to a writable folder, or ROTORLIB_NO_CACHE=1 to turn the cache "
+                  "off", CacheWarning, stacklevel=4)
+
+
+def cache_path(kind: str, key: str, suffix: str = ".npz") -> Path | None:
+    """Where the entry of this kind and key lives (the folder is created); None if the cache folder cannot be made.
+
+    The second case (``ROTORLIB_CACHE`` pointing at a file, or below one; no permission) warns once.
+    """
     folder = paths.CACHE / kind
-    folder.mkdir(parents=True, exist_ok=True)
-    return folder / f"{key}.npz"
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        _unusable(paths.CACHE, exc)
+        return None
+    return folder / f"{key}{suffix}"
+
+
+def read_entry(path: Path | None, load: Callable[[Path], T], key_of: Callable[[T], str]) -> T | None:
+    """The entry at ``path`` if it can be read and holds the key its name says; else None (recompute it).
+
+    ``load`` reads the file, ``key_of`` gives the key of what was read (the key the entry was stored under). A file
+    that cannot be read (truncated, empty, damaged: any exception of ``load`` or ``key_of``) or that holds another
+    key is not trusted: a :class:`~rotorlib.errors.CacheWarning` names it, and the caller's fresh result replaces
+    it. None too when there is no such file, or no path (the cache is off or unusable).
+
+    Examples
+    --------
+    >>> import tempfile, warnings
+    >>> p = Path(tempfile.mkdtemp()) / "0123abcd.pkl"
+    >>> _ = p.write_bytes(b"")
+    >>> with warnings.catch_warnings(record=True) as w:
+    ...     warnings.simplefilter("always")
+    ...     print(read_entry(p, lambda f: pickle.loads(f.read_bytes()), lambda e: "0123abcd"))
+    None
+    >>> "0123abcd.pkl is unreadable (EOFError" in str(w[0].message)
+    True
+    """
+    if path is None or not path.is_file():
+        return None
+    try:
+        entry = load(path)
+        found = key_of(entry)
+    except Exception as exc:  # whatever a damaged file makes the reader raise: the entry is not usable
+        lines = str(exc).strip().splitlines()
+        why = f"is unreadable ({type(exc).__name__}{': ' + lines[0] if lines else ''})"
+    else:
+        if found == path.stem:
+            return entry
+        why = f"holds the entry of key {str(found)[:16]}..., not of {path.stem[:16]}..."
+    warnings.warn(f"rotorlib cache: {path} {why}: recomputing it (the new result replaces the file)", CacheWarning,
+                  stacklevel=3)
+    return None
+
+
+def write_entry(path: Path | None, write: Callable[[Path], None], folder: Path | None = None) -> bool:
+    """``write(path)``; False if there is no path, or (after one warning per folder) if the write fails.
+
+    ``folder`` is the cache folder named in the warning (default ``rotorlib.paths.CACHE``). A computed result is
+    never lost to a cache that cannot be written: the caller returns it all the same.
+    """
+    if path is None:
+        return False
+    try:
+        write(path)
+    except OSError as exc:
+        _unusable(paths.CACHE if folder is None else folder, exc)
+        return False
+    return True
 
 
 def atomic_save_npz(path: Path, **arrays: Any) -> None:
-    """Write an ``.npz`` so that ``path`` is either absent or complete."""
+    """Write an ``.npz`` so that ``path`` is either absent (or its old content) or complete."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.stem + ".", suffix=".tmp")
@@ -79,16 +303,6 @@ def atomic_save_npz(path: Path, **arrays: Any) -> None:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
-
-
-@functools.cache
-def source_hash() -> str:
-    """SHA-256 of every rotorlib source file (names and contents): the code version of memoized results."""
-    h = hashlib.sha256()
-    for f in sorted(Path(__file__).resolve().parent.glob("*.py")):
-        h.update(f.name.encode())
-        h.update(f.read_bytes())
-    return h.hexdigest()
 
 
 def atomic_write_bytes(path: Path, data: bytes) -> None:
@@ -105,12 +319,31 @@ def atomic_write_bytes(path: Path, data: bytes) -> None:
         raise
 
 
-def memoize(kind: str, inputs: dict[str, Any], compute: Callable[[], T], *, enabled: bool = True) -> T:
-    """Return ``compute()``, reusing the stored result when ``kind``, ``inputs`` and rotorlib's source are unchanged.
+def _memo_bytes(key: str, result: Any) -> bytes:
+    payload = pickle.dumps(result, protocol=pickle.HIGHEST_PROTOCOL)
+    return _MEMO_MAGIC + key.encode() + b"\n" + hashlib.sha256(payload).hexdigest().encode() + b"\n" + payload
+
+
+def _memo_read(path: Path) -> tuple[str, Any]:
+    """(key, result) of a memoized entry; ValueError if it is not one or fails its checksum."""
+    data = path.read_bytes()
+    if not data.startswith(_MEMO_MAGIC):
+        raise ValueError("not a rotorlib memoize entry (no header)")
+    key, digest, payload = data[len(_MEMO_MAGIC):].split(b"\n", 2)
+    if hashlib.sha256(payload).hexdigest().encode() != digest:
+        raise ValueError("SHA-256 of the content does not match its header")
+    return key.decode(), pickle.loads(payload)
+
+
+def memoize(kind: str, inputs: dict[str, Any], compute: Callable[[], T], *, depends: str | None = None,
+            cache: bool = True) -> T:
+    """Return ``compute()``, reusing the stored result when ``kind``, ``inputs`` and the code are unchanged.
 
     ``inputs`` must name everything the result depends on besides rotorlib's code (rotor fingerprints, speeds,
-    settings); the code itself is covered by :func:`source_hash`. The result is pickled to
-    ``CACHE/<kind>/<key>.pkl`` atomically. With ``enabled=False`` it only computes.
+    settings). The code is :func:`source_key` of ``depends``, the module that computes the result (callers in
+    rotorlib pass their ``__name__``), or of all of rotorlib if it is not given (a notebook's own study). The result
+    is pickled to ``CACHE/<kind>/<key>.pkl`` atomically, with its key and a checksum; a damaged entry is recomputed
+    (:func:`read_entry`). With ``cache=False`` (or ``ROTORLIB_NO_CACHE``) it only computes.
 
     Examples
     --------
@@ -127,17 +360,14 @@ def memoize(kind: str, inputs: dict[str, Any], compute: Callable[[], T], *, enab
     2
     >>> paths.CACHE = old
     """
-    if not enabled:
+    if not enabled(cache):
         return compute()
-    key = input_key({"kind": kind, "inputs": inputs, "code": source_hash()})
-    folder = paths.CACHE / kind
-    folder.mkdir(parents=True, exist_ok=True)
-    path = folder / f"{key}.pkl"
-    if path.exists():
-        try:
-            return pickle.loads(path.read_bytes())
-        except Exception:  # unreadable or from an incompatible version: recompute and overwrite
-            pass
+    code = source_key() if depends is None else source_key(depends)
+    key = input_key({"kind": kind, "inputs": inputs, "code": code})
+    path = cache_path(kind, key, ".pkl")
+    found = read_entry(path, _memo_read, lambda entry: entry[0])
+    if found is not None:
+        return found[1]
     result = compute()
-    atomic_write_bytes(path, pickle.dumps(result, protocol=pickle.HIGHEST_PROTOCOL))
+    write_entry(path, lambda p: atomic_write_bytes(p, _memo_bytes(key, result)))
     return result

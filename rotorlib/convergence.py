@@ -214,8 +214,8 @@ def step_study(
         As in :func:`rotorlib.sweeps.sweep` (``revolutions`` >= 24: the regime classifier needs them).
     cache
         Keep the study (its reduced results, not the records) on disk with :func:`rotorlib.cache.memoize`, keyed
-        by every argument and rotorlib's source; the sweeps themselves are never cached (their records are large
-        and used once).
+        by every argument and the source of this module and what it imports; the sweeps themselves are never
+        cached (their records are large and used once).
 
     Returns
     -------
@@ -258,4 +258,4 @@ def step_study(
     inputs = {"rotor": rotor.to_dict(), "speeds_rpm": speeds.tolist(), "steps": list(steps),
               "reference_steps": int(reference_steps), "model": model, "loading": loading,
               "revolutions": int(revolutions), "discard": int(discard)}
-    return memoize("step_study", inputs, run, enabled=cache)
+    return memoize("step_study", inputs, run, depends=__name__, cache=cache)

@@ -63,3 +63,15 @@ class DivergenceError(RotorlibError):
         super().__init__(
             f"integration diverged at {self.speed_rpm:.6g} rev/min, t = {self.time_s:.6g} s: {detail}"
         )
+
+
+class RotorlibWarning(UserWarning):
+    """Base class of every warning rotorlib issues."""
+
+
+class CacheWarning(RotorlibWarning):
+    """A cache entry was unreadable or not the one asked for, or the cache folder could not be used.
+
+    The result is computed instead (and replaces the entry where the folder can be written): a cache problem never
+    stops a computation nor returns a stored result that does not match its key (:mod:`rotorlib.cache`).
+    """

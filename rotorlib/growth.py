@@ -73,7 +73,7 @@ def _category(c, where: str, i: int) -> str | None:
 
 
 def growth_rates(sweep: Sweep, node: int | None = None, *, band_hz=None, tail: float = 0.5,
-                 floor: float = 1e-7) -> np.ndarray:
+                 floor: float = 1e-7, cache: bool = True) -> np.ndarray:
     """Exponential growth rate (1/s) of the departure from period-1 motion at each speed of a sweep.
 
     Period-1 motion repeats every revolution, so the difference between the orbit of ``node`` (default: the
@@ -113,6 +113,8 @@ def growth_rates(sweep: Sweep, node: int | None = None, *, band_hz=None, tail: f
         Fraction (0, 1] of the recorded revolutions used for the fit, taken from the end.
     floor
         Smallest ``r_n`` used, in units of the clearance c (> 0).
+    cache
+        Keep the rates of a stored sweep on disk (:func:`rotorlib.cache.memoize`); False computes and writes nothing.
 
     Returns
     -------
@@ -200,7 +202,7 @@ def growth_rates(sweep: Sweep, node: int | None = None, *, band_hz=None, tail: f
     # a stored sweep's analyses are kept on disk (rotorlib.cache.memoize; Sweep docstring)
     key = {**sweep.memo_inputs(), "node": n, "tail": tail, "floor": floor,
            "band_hz": None if bands is None else [None if b is None else list(b) for b in bands]}
-    return memoize("growth_rates", key, compute, enabled=sweep.stored)
+    return memoize("growth_rates", key, compute, depends=__name__, cache=cache and sweep.stored)
 
 
 def growing_categories(categories: Sequence[str | Regime | None],
@@ -251,7 +253,7 @@ def _bands(band_hz, n: int, where: str) -> list[tuple[float, float] | None]:
 
 def mode_growth_rates(sweep: Sweep, mode: str, regimes: Sequence[Regime | None] | None = None,
                       node: int | None = None, *, halfwidth_bins: float = 2.0, tail: float = 0.5,
-                      floor: float = 1e-7) -> np.ndarray:
+                      floor: float = 1e-7, cache: bool = True) -> np.ndarray:
     """Growth rate (1/s) of the first- or second-mode line of the departure from period-1 motion, at each speed.
 
     The line is the one :func:`rotorlib.regimes.classify` identifies as the mode (:attr:`Regime.fn1_hz` or
@@ -266,7 +268,7 @@ def mode_growth_rates(sweep: Sweep, mode: str, regimes: Sequence[Regime | None] 
     mode : {"fn1", "fn2"}
     regimes
         :meth:`~rotorlib.sweeps.Sweep.regimes` of the sweep (computed if not given).
-    node, tail, floor
+    node, tail, floor, cache
         As in :func:`growth_rates`.
     halfwidth_bins
         Half-width of the band, in bins of the half-records (> 0).
@@ -289,7 +291,7 @@ def mode_growth_rates(sweep: Sweep, mode: str, regimes: Sequence[Regime | None] 
         raise InputError(f"{where}: sweep is a {type(sweep).__name__}: allowed: a rotorlib Sweep")
     if not (isinstance(halfwidth_bins, int | float) and halfwidth_bins > 0):
         raise InputError(f"{where}: halfwidth_bins = {halfwidth_bins!r}: allowed: a number > 0")
-    regs = sweep.regimes(node) if regimes is None else list(regimes)
+    regs = sweep.regimes(node, cache=cache) if regimes is None else list(regimes)
     if len(regs) != len(sweep.speeds_rpm):
         raise InputError(f"{where}: {len(regs)} regimes for {len(sweep.speeds_rpm)} speeds: allowed: one per speed")
     R = sweep.q.shape[1] // sweep.steps_per_rev
@@ -299,7 +301,7 @@ def mode_growth_rates(sweep: Sweep, mode: str, regimes: Sequence[Regime | None] 
         f = None if r is None else getattr(r, f"{mode}_hz")
         w = halfwidth_bins * speed / 60 / max(half, 1)  # bins of a half-record of `half` revolutions
         bands.append(None if f is None else (max(f - w, 0.0), f + w))
-    return growth_rates(sweep, node, band_hz=bands, tail=tail, floor=floor)
+    return growth_rates(sweep, node, band_hz=bands, tail=tail, floor=floor, cache=cache)
 
 
 def decay_ratio(sweep: Sweep, node: int | None = None, window: int | None = None) -> np.ndarray:

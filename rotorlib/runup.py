@@ -56,7 +56,7 @@ from typing import Any
 import numba
 import numpy as np
 
-from .cache import atomic_save_npz, cache_path, input_key
+from .cache import atomic_save_npz, cache_path, enabled, input_key, read_entry, source_key, write_entry
 from .capone import capone_force, sigma_of
 from .description import Rotor
 from .errors import ContactError, DivergenceError, InputError
@@ -85,8 +85,6 @@ __all__ = [
 ]
 
 RPM = math.pi / 30
-# Bump when a change to the numerics changes results: part of every cache key.
-SOLVER_VERSION = "runup-1"
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -443,7 +441,8 @@ class RunResult:
     fail_time_s, fail_value : float
         When a failed run stopped and the eccentricity ratio then (NaN if it did not fail).
     inputs : dict
-        Every input that affects the result (the cache key hashes it).
+        Every input that affects the result (the cache key hashes it), the code among them: ``"code"`` is
+        :func:`rotorlib.cache.source_key` of this module.
     """
 
     profile: SpeedProfile
@@ -569,7 +568,9 @@ def integrate_profiles(
     contact_eccentricity
         Eccentricity ratio counted as contact with the wall.
     cache
-        Reuse and store each run under ``rotorlib.paths.CACHE / "runup"`` (keyed by every input).
+        Reuse and store each run under ``rotorlib.paths.CACHE / "runup"``, keyed by every input and the code
+        (:mod:`rotorlib.cache`: a damaged or stale entry is recomputed and replaced, an unusable folder warns once
+        and is done without; ``ROTORLIB_NO_CACHE`` turns it off).
 
     Returns
     -------
@@ -609,7 +610,7 @@ def integrate_profiles(
         initial = np.asarray(initial, dtype=float)
 
     def inputs_of(i: int) -> dict[str, Any]:
-        return {"solver": SOLVER_VERSION, "rotor": models[i].rotor.to_dict(), "kind": m.kind, "journal": m.journal,
+        return {"code": source_key(__name__), "rotor": models[i].rotor.to_dict(), "kind": m.kind, "journal": m.journal,
                 "matrices": input_key({"M": m.M, "K": m.K, "C": m.C, "J": m.J}), "profile": profiles[i].to_dict(),
                 "steps_per_rev": int(steps_per_rev), "sample_rate_hz": sample_rate_hz, "dofs": list(dofs),
                 "gamma": scheme.gamma, "initial": initial if isinstance(initial, str) else initial.tolist(),
@@ -618,12 +619,12 @@ def integrate_profiles(
 
     results: list[RunResult | None] = [None] * len(profiles)
     paths = [None] * len(profiles)
-    if cache:
+    if enabled(cache):
         for i in range(len(profiles)):
-            inp = inputs_of(i)
-            paths[i] = cache_path("runup", input_key(inp))
-            if paths[i].exists():
-                results[i] = RunResult.load(paths[i])
+            paths[i] = cache_path("runup", input_key(inputs_of(i)))
+            # the file holds its inputs: a damaged file, or one holding other inputs, is recomputed and replaced
+            results[i] = read_entry(paths[i], RunResult.load, lambda r: input_key(r.inputs))
+            if results[i] is not None:
                 results[i].from_cache = True
     todo = [i for i, r in enumerate(results) if r is None]
     if todo:
@@ -632,8 +633,7 @@ def integrate_profiles(
         for i, res in zip(todo, fresh, strict=True):
             res.inputs = inputs_of(i)
             results[i] = res
-            if cache:
-                res.save(paths[i])
+            write_entry(paths[i], res.save)
     return results  # type: ignore[return-value]
 
 

@@ -418,8 +418,12 @@ class StabilityMap:
         return -2 * np.pi * lam.real / lam.imag
 
 
-def stability_map(rotor: Rotor | LinearModel, speeds_rpm, model: str = "lmm", n_modes: int = 6) -> StabilityMap:
+def stability_map(rotor: Rotor | LinearModel, speeds_rpm, model: str = "lmm", n_modes: int = 6, *,
+                  cache: bool = True) -> StabilityMap:
     """Eigenvalues, log decrements and growth rate of the linearised rotor at each speed.
+
+    For a description (not an assembled model) the map is kept on disk unless ``cache=False``
+    (:func:`rotorlib.cache.memoize`, keyed by the inputs and the source of this module and what it imports).
 
     Examples
     --------
@@ -449,7 +453,7 @@ def stability_map(rotor: Rotor | LinearModel, speeds_rpm, model: str = "lmm", n_
 
     # a map from a description is kept on disk (rotorlib.cache.memoize); an assembled model may have been edited
     key = {"rotor": m.rotor.to_dict(), "model": m.kind, "speeds_rpm": speeds.tolist(), "n_modes": n_modes}
-    return memoize("stability_map", key, compute, enabled=isinstance(rotor, Rotor))
+    return memoize("stability_map", key, compute, depends=__name__, cache=cache and isinstance(rotor, Rotor))
 
 
 @dataclass(frozen=True)
@@ -502,6 +506,8 @@ def threshold_speed(
     model: str = "lmm",
     band_hz: tuple[float, float] | None = None,
     n_grid: int = 40,
+    *,
+    cache: bool = True,
 ) -> Threshold | None:
     """First speed of a range where the linearised rotor becomes unstable (a real part crosses zero upwards).
 
@@ -517,12 +523,15 @@ def threshold_speed(
         whose damped frequency lies in the band (e.g. around fn2 for the second-mode threshold).
     n_grid
         Scan points; a crossing and a re-crossing within one grid interval would be missed.
+    cache
+        Keep the result of a description on disk (:func:`rotorlib.cache.memoize`, keyed by the inputs and the
+        source of this module and what it imports); False computes it and writes nothing.
 
     Returns
     -------
     Threshold or None
         None if the growth rate stays negative over the whole range. For a description (not an assembled model)
-        the result is kept on disk (:func:`rotorlib.cache.memoize`).
+        the result is kept on disk unless ``cache=False``.
 
     Examples
     --------
@@ -568,7 +577,7 @@ def threshold_speed(
     # kept on disk for a description, like stability_map (an assembled model may have been edited)
     key = {"rotor": m.rotor.to_dict(), "model": m.kind, "range": [lo, hi], "band_hz": band_hz,
            "n_grid": int(n_grid)}
-    return memoize("threshold_speed", key, compute, enabled=isinstance(rotor, Rotor))
+    return memoize("threshold_speed", key, compute, depends=__name__, cache=cache and isinstance(rotor, Rotor))
 
 
 # ---------------------------------------------------------------------------------------------------------------

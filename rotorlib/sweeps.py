@@ -3,8 +3,9 @@
 Each speed starts from its own static equilibrium (our choice: the paper states no initial state), runs
 ``discard`` revolutions of transient and records ``revolutions`` more, so the speeds are independent of each other
 and of their order. The result, a :class:`Sweep`, holds the journal and disc histories (speed x sample x DOF) with
-every input as metadata; it is cached on disk under a hash of those inputs (:mod:`rotorlib.cache`), so a changed
-input never returns a stale result.
+every input as metadata; it is cached on disk under a hash of those inputs and of the code that computes it (this
+module and the rotorlib modules it imports: :func:`rotorlib.cache.source_key`), so a changed input or a changed
+solver never returns a stale result.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from .cache import atomic_save_npz, cache_path, input_key, memoize
+from .cache import atomic_save_npz, cache_path, enabled, input_key, memoize, read_entry, source_key, write_entry
 from .description import Rotor
 from .errors import InputError
 from .model import build_model
@@ -28,8 +29,6 @@ from .signal import Cascade, cascade, peak_to_peak
 __all__ = ["LOADING_CONDITIONS", "MIN_REVOLUTIONS", "Sweep", "loading_condition", "reference_frequencies",
            "require_two_disc_rotor", "sweep"]
 
-# Bump when a change to the numerics or to the saved format changes results: it is part of every cache key.
-SOLVER_VERSION = "newmark-2"
 # Spectra and Poincare sections need this many recorded revolutions: a resolution of fr/16 still separates
 # half-speed whirl (0.42-0.5 fr) from fr by 8 bins, and 16 Poincare points test a period up to 5 (the classifier
 # needs 3 points per class; Sweep.regimes lowers its n_max to revolutions // 3 when the record is short).
@@ -100,15 +99,16 @@ class Sweep:
     newton_mean : ndarray
         Mean Newton iterations per step, per speed.
     inputs : dict
-        Every input that affects the result (the cache key hashes it).
+        Every input that affects the result (the cache key hashes it), the code among them: ``"code"`` is
+        :func:`rotorlib.cache.source_key` of this module.
     fn_ref_hz : tuple of float
         First and second natural frequencies of the rotor with the journal as its spring, at rest (the paper's
         fn1 and fn2, 28.6 and 105 Hz for the rig): the references for naming spectral components.
     from_cache, stored : bool
         Read from the sweep cache; kept in it (read from or written to it). The analyses of a stored sweep
         (:meth:`regimes`, :func:`rotorlib.growth.mode_growth_rates`) are kept on disk too
-        (:func:`rotorlib.cache.memoize`, keyed by :meth:`memo_inputs` and rotorlib's source): a stored sweep's
-        arrays are its record and must not be changed in place.
+        (:func:`rotorlib.cache.memoize`, keyed by :meth:`memo_inputs` and the source of the analysis): a stored
+        sweep's arrays are its record and must not be changed in place.
     """
 
     speeds_rpm: np.ndarray
@@ -175,12 +175,13 @@ class Sweep:
         """What determines this sweep's record: its inputs and its speeds (a :meth:`select`-ed part has fewer)."""
         return {"inputs": self.inputs, "speeds_rpm": self.speeds_rpm.tolist()}
 
-    def regimes(self, node: int | None = None, **kwargs: Any) -> list[Regime | None]:
+    def regimes(self, node: int | None = None, *, cache: bool = True, **kwargs: Any) -> list[Regime | None]:
         """Motion regime at each speed from the orbit of ``node`` (default the journal); None for failed speeds.
 
         Keyword arguments go to :func:`rotorlib.regimes.classify`; fn1 and fn2 references are ``fn_ref_hz``. The
         longest period tested, ``n_max``, defaults to 8, or to ``revolutions // 3`` for a shorter record (the
-        classifier needs three Poincare points per class). For a stored sweep the result is memoized on disk.
+        classifier needs three Poincare points per class). For a stored sweep the result is memoized on disk
+        unless ``cache=False``.
         """
         kwargs.setdefault("n_max", min(8, self.revolutions // 3))
         fn1, fn2 = self.fn_ref_hz
@@ -193,7 +194,7 @@ class Sweep:
             ]
 
         return memoize("regimes", {**self.memo_inputs(), "node": node, "kwargs": kwargs}, compute,
-                       enabled=self.stored)
+                       depends=__name__, cache=cache and self.stored)
 
     def regime_table(self, node: int | None = None, regimes: list[Regime | None] | None = None,
                      **kwargs: Any) -> list[RegimeRow]:
@@ -378,7 +379,9 @@ def sweep(
         Eccentricity ratio counted as contact with the bearing wall (default 1; e.g. 0.95 flags a minimum film of
         5 % of c). A speed that reaches it stops there and is reported in ``errors``.
     cache
-        Reuse and store results under ``rotorlib.paths.CACHE / "sweeps"``.
+        Reuse and store results under ``rotorlib.paths.CACHE / "sweeps"`` (:mod:`rotorlib.cache`: a damaged or
+        stale entry is recomputed and replaced, an unusable folder warns once and is done without). False, or
+        ``ROTORLIB_NO_CACHE`` set: neither read nor write (and touch no folder).
     progress
         Show a progress bar (default: for 50 speeds or more when computing).
 
@@ -416,7 +419,7 @@ def sweep(
         m.dof(d)  # raises a clear error for a DOF that does not exist
     scheme = NewmarkScheme(gamma)
     inputs = {
-        "solver": SOLVER_VERSION,
+        "code": source_key(__name__),
         "rotor": rotor.to_dict(),
         "model": model,
         "speeds_rpm": speeds.tolist(),
@@ -432,15 +435,12 @@ def sweep(
     # the JSON form, as a saved file holds it (tuples become lists): a computed and a loaded Sweep compare equal
     inputs = json.loads(json.dumps(inputs))
     key = input_key(inputs)
-    path = cache_path("sweeps", key) if cache else None  # cache=False touches no folder (read-only installs)
-    if path is not None and path.exists():
-        try:
-            out = Sweep.load(path)
-        except (KeyError, ValueError, OSError):
-            pass  # unreadable or from an older layout: recompute and overwrite it
-        else:
-            out.from_cache = out.stored = True
-            return out
+    path = cache_path("sweeps", key) if enabled(cache) else None  # no cache: no folder touched (read-only installs)
+    # the file holds its inputs: a damaged file, or one holding other inputs, is recomputed and replaced
+    out = read_entry(path, Sweep.load, lambda s: input_key(s.inputs))
+    if out is not None:
+        out.from_cache = out.stored = True
+        return out
 
     init = _initial_states(m, speeds, "static", initial_offset)
     show = progress if progress is not None else len(speeds) >= 50
@@ -470,9 +470,7 @@ def sweep(
                 errors[float(p.speeds_rpm[i])] = str(err)
     out = Sweep(speeds, dofs, q, int(steps_per_rev), int(revolutions), int(discard), status, errors, newton,
                 inputs, reference_frequencies(rotor, model))
-    if cache:
-        out.save(path)
-        out.stored = True
+    out.stored = write_entry(path, out.save)
     return out
 
 

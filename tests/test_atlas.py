@@ -32,7 +32,7 @@ import pytest
 import xarray as xr
 
 import rotorlib as rl
-from rotorlib import atlas
+from rotorlib import atlas, cache
 from rotorlib.atlas import Study, onsets, regime_table
 from rotorlib.description import rotor_from_plain
 from rotorlib.errors import InputError, RotorlibError
@@ -106,17 +106,16 @@ def test_grid_axes_chunks_and_keys(rig, tmp_path):
                   chunk_speeds=4)
     assert not {c.key for c in other.chunks} & {c.key for c in s.chunks}
     assert other.folder.parent == rl.paths.CACHE / "atlas" and other.folder.name == other.key[:16]
-    # a change to the classifier's source changes every key (its verdicts are in the chunk files)
-    atlas._classifier_hash.cache_clear()
-    try:
+    # a change to the classifier's or the solver's code changes every chunk key (their verdicts and numbers are in
+    # the chunk files), not the study's (its folder stays)
+    for module in ("regimes", "capone"):
         with pytest.MonkeyPatch.context() as mp:
-            real = Path.read_bytes
-            mp.setattr(Path, "read_bytes", lambda p: real(p) + (b"# edited" if p.name == "regimes.py" else b""))
+            real = cache._module_code
+            mp.setattr(cache, "_module_code", lambda m, module=module: real(m) + ("edited" if m == module else ""))
             edited = Study(rig, range(1000, 2001, 100), phase_deg=[0, 90, 180], me=[ME, 2 * ME], **TINY,
-                           chunk_speeds=4)
-    finally:
-        atlas._classifier_hash.cache_clear()
-    assert not {c.key for c in edited.chunks} & {c.key for c in s.chunks}
+                           chunk_speeds=4, folder=tmp_path)
+        assert not {c.key for c in edited.chunks} & {c.key for c in s.chunks}, module
+        assert edited.key == s.key and edited.folder == s.folder, module
     # scalars fix a parameter; defaults are the two loading conditions and the rotor's own journal and unbalance
     d = Study(rig, [1000.0], **TINY)
     assert d.dims == ("speed_rpm", "phase_deg") and d.values["phase_deg"] == [0.0, 180.0]

@@ -53,7 +53,7 @@ def test_memoize_recomputes_when_inputs_change_and_survives_a_corrupt_file(tmp_p
     assert cache.memoize("t", {"a": 1.0}, work) == [1.0, 2.0] and len(calls) == 1  # reused
     cache.memoize("t", {"a": 1.0000000000000002}, work)  # one bit different: recomputed
     assert len(calls) == 2
-    key = cache.input_key({"kind": "t", "inputs": {"a": 1.0}, "code": cache.source_hash()})
+    key = cache.input_key({"kind": "t", "inputs": {"a": 1.0}, "code": cache.source_key()})
     (tmp_path / "t" / f"{key}.pkl").write_bytes(b"not a pickle")  # a damaged file is recomputed, not trusted
     assert cache.memoize("t", {"a": 1.0}, work) == [1.0, 2.0] and len(calls) == 3
     assert cache.memoize("t", {"a": 1.0}, work) == [1.0, 2.0] and len(calls) == 3
