@@ -401,6 +401,8 @@ class Study:
         # chunk files are read and written unless the study lives in the cache and the cache is off
         self._files = folder is not None or enabled(cache)
         self._held: dict[str, dict[str, Any]] = {}  # chunks computed but not written (folder off or unwritable)
+        # the folder a write failure is warned about (once): the cache's own when the study lives in it
+        self._warn_folder = None if folder is None else self.folder
 
     # ---------------------------------------------------------------------------------------------- files
     def chunk_path(self, chunk: Chunk | str) -> Path:
@@ -462,7 +464,7 @@ class Study:
                                  f"{self.key[:16]}): allowed: a new or empty folder, or this study's own folder")
             if old == manifest:
                 return  # rewritten when the code, hence the chunk keys, changed
-        write_entry(path, lambda p: atomic_write_bytes(p, json.dumps(manifest, indent=1).encode()), self.folder)
+        write_entry(path, lambda p: atomic_write_bytes(p, json.dumps(manifest, indent=1).encode()), self._warn_folder)
 
     def _store(self, chunk: Chunk, res: dict[str, Any]) -> None:
         if res["key"] != chunk.key or not np.array_equal(res["speeds_rpm"], self.speeds_rpm[chunk.speeds]):
@@ -481,7 +483,7 @@ class Study:
                                                                   "peak_to_peak", "newton_mean")}}
         written = self._files and write_entry(
             self.chunk_path(chunk), lambda p: atomic_save_npz(p, **arrays, meta=np.array(json.dumps(meta))),
-            self.folder)
+            self._warn_folder)
         if not written:  # the cache is off or the folder cannot be written: keep it for dataset() (warned once)
             self._held[chunk.key] = {**arrays, "meta": meta}
 

@@ -610,12 +610,15 @@ def integrate_profiles(
         initial = np.asarray(initial, dtype=float)
 
     def inputs_of(i: int) -> dict[str, Any]:
-        return {"code": source_key(__name__), "rotor": models[i].rotor.to_dict(), "kind": m.kind, "journal": m.journal,
-                "matrices": input_key({"M": m.M, "K": m.K, "C": m.C, "J": m.J}), "profile": profiles[i].to_dict(),
-                "steps_per_rev": int(steps_per_rev), "sample_rate_hz": sample_rate_hz, "dofs": list(dofs),
-                "gamma": scheme.gamma, "initial": initial if isinstance(initial, str) else initial.tolist(),
-                "initial_offset": [float(v) for v in initial_offset],
-                "contact_eccentricity": float(contact_eccentricity)}
+        inputs = {"code": source_key(__name__), "rotor": models[i].rotor.to_dict(), "kind": m.kind,
+                  "journal": m.journal, "matrices": input_key({"M": m.M, "K": m.K, "C": m.C, "J": m.J}),
+                  "profile": profiles[i].to_dict(), "steps_per_rev": int(steps_per_rev),
+                  "sample_rate_hz": sample_rate_hz, "dofs": list(dofs), "gamma": scheme.gamma,
+                  "initial": initial if isinstance(initial, str) else initial.tolist(),
+                  "initial_offset": [float(v) for v in initial_offset],
+                  "contact_eccentricity": float(contact_eccentricity)}
+        # the JSON form, as a saved file holds it (tuples become lists): a computed and a loaded run compare equal
+        return json.loads(json.dumps(inputs))
 
     results: list[RunResult | None] = [None] * len(profiles)
     paths = [None] * len(profiles)

@@ -21,10 +21,13 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
 import textwrap
+import time
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -35,7 +38,7 @@ import rotorlib as rl
 from rotorlib import atlas, cache
 from rotorlib.atlas import Study, onsets, regime_table
 from rotorlib.description import rotor_from_plain
-from rotorlib.errors import InputError, RotorlibError
+from rotorlib.errors import CacheWarning, InputError, RotorlibError
 from rotorlib.landmarks import landmarks
 from rotorlib.regimes import CATEGORIES, KINDS
 from rotorlib.sweeps import sweep
@@ -110,8 +113,8 @@ def test_grid_axes_chunks_and_keys(rig, tmp_path):
     # the chunk files), not the study's (its folder stays)
     for module in ("regimes", "capone"):
         with pytest.MonkeyPatch.context() as mp:
-            real = cache._module_code
-            mp.setattr(cache, "_module_code", lambda m, module=module: real(m) + ("edited" if m == module else ""))
+            mp.setattr(cache, "_module_code", lambda m, module=module, real=cache._module_code:
+                       real(m) + ("edited" if m == module else ""))
             edited = Study(rig, range(1000, 2001, 100), phase_deg=[0, 90, 180], me=[ME, 2 * ME], **TINY,
                            chunk_speeds=4, folder=tmp_path)
         assert not {c.key for c in edited.chunks} & {c.key for c in s.chunks}, module
@@ -363,11 +366,11 @@ def test_a_chunk_is_whole_or_absent(rig, tmp_path, monkeypatch):
         calls.append(1)
         if len(calls) == 2:
             fh.write(b"PK partial")
-            raise OSError("disk full")
+            raise KeyboardInterrupt  # the writer is stopped halfway
         real(fh, **arrays)
 
     monkeypatch.setattr(np, "savez", dies_on_second)
-    with pytest.raises(OSError, match="disk full"):
+    with pytest.raises(KeyboardInterrupt):
         study.run(scheduler="synchronous")
     monkeypatch.setattr(np, "savez", real)
     assert len(study.missing()) == 1
@@ -375,6 +378,85 @@ def test_a_chunk_is_whole_or_absent(rig, tmp_path, monkeypatch):
     (tmp_path / "chunks" / f"{study.missing()[0].key}.npz.abc.tmp").write_bytes(b"left by a killed writer")
     assert len(study.missing()) == 1  # a temporary file is no chunk
     assert len(study.run(scheduler="synchronous").computed) == 1 and not study.missing()
+
+
+def test_a_chunk_that_cannot_be_written_is_kept_in_memory(rig, tmp_path, monkeypatch):
+    # a full disk (any OSError of the write): one CacheWarning naming the folder; the run finishes and this study's
+    # dataset is whole; the chunk is not on disk, so another Study of that folder computes it again
+    monkeypatch.setattr(cache, "_UNUSABLE", set())
+    study = Study(rig, SPEEDS[:1], phase_deg=[0.0, 180.0], **TINY, folder=tmp_path)
+    real = np.savez
+    calls = []
+
+    def full_on_second(fh, **arrays):
+        calls.append(1)
+        if len(calls) == 2:
+            raise OSError(28, "No space left on device")
+        real(fh, **arrays)
+
+    monkeypatch.setattr(np, "savez", full_on_second)
+    with pytest.warns(CacheWarning, match=re.escape(str(tmp_path)) + r" cannot be used \(OSError"):
+        report = study.run(scheduler="synchronous")
+    monkeypatch.setattr(np, "savez", real)
+    assert len(report.computed) == 2 and study.missing() == [] and study.dataset().attrs["complete"] == 1
+    again = Study(rig, SPEEDS[:1], phase_deg=[0.0, 180.0], **TINY, folder=tmp_path)
+    assert len(again.missing()) == 1 and len(again.run(scheduler="synchronous").computed) == 1
+    xr.testing.assert_identical(again.dataset(), study.dataset())
+
+
+DAMAGES = {
+    "truncated": lambda p, other: p.write_bytes(p.read_bytes()[: p.stat().st_size // 2]),
+    "empty": lambda p, other: p.write_bytes(b""),
+    "one byte flipped": lambda p, other: p.write_bytes(
+        (lambda d: d[: len(d) // 2] + bytes([d[len(d) // 2] ^ 0xFF]) + d[len(d) // 2 + 1 :])(p.read_bytes())),
+    "another chunk's file": lambda p, other: p.write_bytes(other.read_bytes()),
+}
+
+
+@pytest.mark.parametrize("how", DAMAGES)
+def test_a_damaged_chunk_is_named_recomputed_and_replaced(rig, tmp_path, how):
+    study = Study(rig, SPEEDS[:2], phase_deg=[0.0, 180.0], **TINY, chunk_speeds=1, folder=tmp_path)
+    study.run(scheduler="synchronous")
+    before = study.dataset()
+    hit, other = study.chunks[1], study.chunks[2]
+    path = study.chunk_path(hit)
+    DAMAGES[how](path, study.chunk_path(other))
+    fresh = Study(rig, SPEEDS[:2], phase_deg=[0.0, 180.0], **TINY, chunk_speeds=1, folder=tmp_path)
+    # dataset() does not take it for a chunk: named, counted as not computed
+    with pytest.warns(CacheWarning, match=re.escape(str(path))), \
+            pytest.raises(InputError, match="1 of 4 chunks are not computed"):
+        fresh.dataset()
+    # run() recomputes that chunk only and replaces its file; the atlas is the one computed before, bit for bit
+    with pytest.warns(CacheWarning, match=re.escape(str(path)) + ".* recomputing it"):
+        report = fresh.run(scheduler="synchronous")
+    assert report.computed == [hit.key] and len(report.skipped) == 3
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", CacheWarning)
+        after = Study(rig, SPEEDS[:2], phase_deg=[0.0, 180.0], **TINY, chunk_speeds=1, folder=tmp_path).dataset()
+    xr.testing.assert_identical(after, before)
+
+
+def test_a_cluster_without_workers_is_refused_after_the_timeout(rig, tmp_path):
+    # finding 6: tasks sent to a cluster with no worker wait for one forever; now run() waits worker_timeout_s for
+    # the first worker, then refuses in one line naming the scheduler and what to do (time printed, not asserted)
+    from distributed import Client, LocalCluster
+
+    study = Study(rig, SPEEDS[:1], phase_deg=0.0, **TINY, folder=tmp_path)
+    with LocalCluster(n_workers=0, processes=False, dashboard_address=None) as empty:
+        address = empty.scheduler_address
+        for scheduler in (address, "client"):
+            t0 = time.perf_counter()
+            with pytest.raises(RotorlibError, match=rf"^atlas: the Dask cluster at {re.escape(address)} has no "
+                               rf"worker after 1 s: allowed: .*dask worker {re.escape(address)} "):
+                if scheduler == "client":
+                    with Client(empty, set_as_default=False) as client:
+                        study.run(scheduler=client, worker_timeout_s=1)
+                else:
+                    study.run(scheduler=scheduler, worker_timeout_s=1)
+            print(f"refused ({scheduler}) after {time.perf_counter() - t0:.2f} s")
+    assert study.missing() == study.chunks
+    with pytest.raises(InputError, match=r"worker_timeout_s = 0: allowed: a number of seconds > 0"):
+        study.run(scheduler=address, worker_timeout_s=0)
 
 
 def test_folder_holds_one_study_and_workers_run_the_same_code(rig, tmp_path):
