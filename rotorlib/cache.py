@@ -50,6 +50,10 @@ T = TypeVar("T")
 
 _PACKAGE_DIR = Path(__file__).resolve().parent
 _PACKAGE = __name__.rpartition(".")[0]  # "rotorlib"
+# Every module's source as it was when this module was imported (with the package, so as its modules were): the
+# keys describe the code this process runs, even if a file is edited later in the session (the key follows the
+# edit once the process restarts and imports it)
+_SOURCES: dict[str, bytes] = {f.stem: f.read_bytes() for f in sorted(_PACKAGE_DIR.glob("*.py"))}
 # header of a memoized entry: magic, then the key and the SHA-256 of the pickle that follows, one line each
 _MEMO_MAGIC = b"rotorlib-memo-1\n"
 # cache folders found unusable in this process: each is warned about once
@@ -88,7 +92,7 @@ def input_key(inputs: dict[str, Any]) -> str:
 # The code a result depends on
 # ---------------------------------------------------------------------------------------------------------------
 def _all_modules() -> list[str]:
-    return sorted(f.stem for f in _PACKAGE_DIR.glob("*.py"))
+    return sorted(_SOURCES)
 
 
 def _short(name: str) -> str:
@@ -96,7 +100,7 @@ def _short(name: str) -> str:
     short = name.removeprefix(_PACKAGE + ".")
     if short == _PACKAGE:
         short = "__init__"
-    if not (_PACKAGE_DIR / f"{short}.py").is_file():
+    if short not in _SOURCES:
         raise InputError(f"source_modules: {name!r} is not a module of {_PACKAGE}: allowed: one of "
                          f"{', '.join(_all_modules())}")
     return short
@@ -107,10 +111,9 @@ def _analysed(name: str) -> tuple[frozenset[str], str]:
     """Module ``name``'s rotorlib imports (anywhere in its code, inside functions too), and its code for the hash.
 
     The code is the syntax tree without docstrings: comments, layout and docstrings are not code, so editing them
-    keeps the cached results. Read once per process (one parse), so that the key describes the code this process
-    imported, not a later edit of the file.
+    keeps the cached results. Parsed once per process, from the source read at import (``_SOURCES``).
     """
-    tree = ast.parse((_PACKAGE_DIR / f"{name}.py").read_bytes(), filename=f"{name}.py")
+    tree = ast.parse(_SOURCES[name], filename=f"{name}.py")
     found: set[str] = set()
 
     def add(target: str, names: list[str]) -> None:
@@ -118,7 +121,7 @@ def _analysed(name: str) -> tuple[frozenset[str], str]:
             found.add(target.split(".")[0])
             return
         for n in names:  # from . import x: a module, or a name of the package's __init__
-            found.add(n if (_PACKAGE_DIR / f"{n}.py").is_file() else "__init__")
+            found.add(n if n in _SOURCES else "__init__")
 
     for node in ast.walk(tree):
         if isinstance(node, ast.ImportFrom):
@@ -193,8 +196,8 @@ def source_key(*roots: str) -> str:
 def source_hash() -> str:
     """SHA-256 of every rotorlib source file, byte for byte (names, contents): "the same rotorlib" (atlas workers)."""
     h = hashlib.sha256()
-    for f in sorted(_PACKAGE_DIR.glob("*.py")):
-        h.update(f.name.encode() + b"\0" + f.read_bytes() + b"\0")
+    for name, source in sorted(_SOURCES.items()):
+        h.update(f"{name}.py".encode() + b"\0" + source + b"\0")
     return h.hexdigest()
 
 

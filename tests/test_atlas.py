@@ -442,7 +442,7 @@ def test_a_cluster_without_workers_is_refused_after_the_timeout(rig, tmp_path):
     from distributed import Client, LocalCluster
 
     study = Study(rig, SPEEDS[:1], phase_deg=0.0, **TINY, folder=tmp_path)
-    with LocalCluster(n_workers=0, processes=False, dashboard_address=None) as empty:
+    with LocalCluster(n_workers=0, processes=False, dashboard_address=":0") as empty:
         address = empty.scheduler_address
         for scheduler in (address, "client"):
             t0 = time.perf_counter()

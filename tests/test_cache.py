@@ -225,33 +225,27 @@ def test_keys_cover_the_numerics_they_depend_on_and_not_the_plots():
         cache.source_key("rotorlib.sweeps")
 
 
-def test_the_key_reads_the_code_not_its_documentation(tmp_path, monkeypatch):
-    # a copy of the package, edited: a docstring and a comment (same key), a plotting module's code (same sweep
-    # key), the numerics (sigma doubled: another key)
-    pkg = tmp_path / "rotorlib"
-    shutil.copytree(REPO / "rotorlib", pkg, ignore=shutil.ignore_patterns("__pycache__"))
-    monkeypatch.setattr(cache, "_PACKAGE_DIR", pkg)
-    cache._analysed.cache_clear()
+def test_the_key_reads_the_code_not_its_documentation(monkeypatch):
+    # the sources as read at import, edited: a docstring and a comment (same key), a plotting module's code (same
+    # sweep key), the numerics (sigma doubled: another key)
+    capone = cache._SOURCES["capone"].decode()
+    assert "def sigma_of(" in capone
+    edits = [
+        ("capone", capone.replace('"""', '"""An edited docstring. ', 1) + "\n# a comment\n", False),
+        ("plots", cache._SOURCES["plots"].decode() + "\nEDITED_PLOT = 1\n", False),
+        ("capone", capone.replace("def sigma_of(", "def _sigma_once(") + "\n\ndef sigma_of(*args):\n"
+         "    return 2 * _sigma_once(*args)\n", True),
+    ]
+    base = cache.source_key("sweeps")
     try:
-        base = cache.source_key("sweeps")
-        capone = (pkg / "capone.py").read_text()
-        assert "def sigma_of(" in capone
-        edits = [
-            ("capone.py", capone.replace('"""', '"""An edited docstring. ', 1) + "\n# a comment\n", False),
-            ("plots.py", (pkg / "plots.py").read_text() + "\nEDITED_PLOT = 1\n", False),
-            ("capone.py", capone.replace("def sigma_of(", "def _sigma_once(") + "\n\ndef sigma_of(*args):\n"
-             "    return 2 * _sigma_once(*args)\n", True),
-        ]
         for name, text, changes in edits:
-            original = (pkg / name).read_text()
-            (pkg / name).write_text(text)
-            cache._analysed.cache_clear()
-            assert (cache.source_key("sweeps") != base) == changes, name
-            (pkg / name).write_text(original)
-        cache._analysed.cache_clear()
-        assert cache.source_key("sweeps") == base
+            with monkeypatch.context() as mp:
+                mp.setitem(cache._SOURCES, name, text.encode())
+                cache._analysed.cache_clear()
+                assert (cache.source_key("sweeps") != base) == changes, name
     finally:
         cache._analysed.cache_clear()
+    assert cache.source_key("sweeps") == base
 
 
 def _edit(monkeypatch, module: str) -> None:
