@@ -436,6 +436,25 @@ def test_a_damaged_chunk_is_named_recomputed_and_replaced(rig, tmp_path, how):
     xr.testing.assert_identical(after, before)
 
 
+def test_a_change_to_the_numerics_recomputes_the_atlas_in_its_folder(rig, tmp_path, monkeypatch):
+    # finding 2: the atlas returned the data of the code before an edit of capone.py (it keyed on a hand-bumped
+    # version); now the chunk keys hold the code's key: the same study, in the same folder, recomputes every chunk
+    def study():
+        return Study(rig, SPEEDS[:1], phase_deg=[0.0, 180.0], **TINY, folder=tmp_path)
+
+    old = study()
+    old.run(scheduler="synchronous")
+    code = old.dataset().attrs["code"]
+    assert code == cache.source_key("rotorlib.atlas")
+    with monkeypatch.context() as mp:
+        mp.setattr(cache, "_module_code", lambda m, real=cache._module_code: real(m) + ("#" if m == "capone" else ""))
+        new = study()
+        assert new.folder == old.folder and new.missing() == new.chunks
+        assert sorted(new.run(scheduler="synchronous").computed) == sorted(c.key for c in new.chunks)
+        assert new.dataset().attrs["code"] == cache.source_key("rotorlib.atlas") != code
+    assert study().missing() == []  # the entries of the unedited code are still there, still valid
+
+
 def test_a_cluster_without_workers_is_refused_after_the_timeout(rig, tmp_path):
     # finding 6: tasks sent to a cluster with no worker wait for one forever; now run() waits worker_timeout_s for
     # the first worker, then refuses in one line naming the scheduler and what to do (time printed, not asserted)
