@@ -7,10 +7,15 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+USER_ID ?= $(shell id -u)
 
 .PHONY: venv test unit notebooks lint figures lab bench clean-cache
 
+# git stores notebooks/*.ipynb through nbtool's strip (.gitattributes names the filter; git config says what it runs):
+# outputs saved by any editor never reach a commit. Set on every run, so that an existing .venv gets it too.
 venv: $(STAMP)
+	@if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then \
+		git config filter.nbstrip.clean '$(BIN)/python tools/nbtool.py strip'; fi
 
 $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -27,7 +32,7 @@ unit: venv
 
 # quick-mode figures go to build/ so that a test run never overwrites the full-resolution figures/
 notebooks: venv
-	MPLBACKEND=Agg QUICK=1 ROTORLIB_FIGURES=build/figures-quick $(BIN)/pytest -q -o addopts="" --nbval-lax \
+	MPLBACKEND=Agg QUICK=1 ROTORLIB_FIGURES=$(CURDIR)/build/figures-quick $(BIN)/pytest -q -o addopts="" --nbval-lax \
 		--nbval-current-env notebooks/
 
 test: lint unit notebooks
@@ -35,8 +40,11 @@ test: lint unit notebooks
 figures: venv
 	MPLBACKEND=Agg QUICK=0 $(BIN)/python tools/run_notebooks.py
 
+# rooted at the repository (notebook 08 shows ../figures/), opening notebooks/; tools/jupyter/ adds the save hook
+# that strips the notebook sources. Jupyter refuses to run as root (containers) unless told to.
 lab: venv
-	$(BIN)/jupyter lab notebooks/
+	JUPYTER_CONFIG_PATH="$(CURDIR)/tools/jupyter$${JUPYTER_CONFIG_PATH:+:$$JUPYTER_CONFIG_PATH}" $(BIN)/jupyter lab \
+		--ServerApp.root_dir="$(CURDIR)" --ContentsManager.preferred_dir=notebooks$(if $(filter 0,$(USER_ID)), --allow-root)
 
 bench: venv
 	for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done

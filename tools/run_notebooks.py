@@ -1,14 +1,16 @@
 """Regenerate every figure and table: execute the notebooks at full resolution (the README's main command).
 
-    python tools/run_notebooks.py              # every notebooks/NN_*.ipynb, in order, QUICK=0
+    python tools/run_notebooks.py              # every notebooks/NN_*.ipynb, in order, at full resolution
     python tools/run_notebooks.py 05 06        # only the notebooks whose names start with these numbers
-    python tools/run_notebooks.py --quick      # the CI resolution (QUICK=1), figures still to figures/
+    python tools/run_notebooks.py --quick 02   # the CI resolution (QUICK=1; so does QUICK=1 in the environment)
 
-Executed copies (with their outputs) go to ``build/notebooks/``; the notebooks in ``notebooks/`` stay clean.
-Figures go to ``figures/`` (``ROTORLIB_FIGURES``). Long sweeps are cached in ``.cache/`` keyed by their inputs, so
-a second run reuses them and recomputes only what changed. At the end every figure listed in
-``figures/README.md`` must have been written by this run, and every PNG in ``figures/`` must be listed (no stale
-files), or the command fails.
+A full run writes the figures to ``figures/`` and the executed copies (with their outputs) to ``build/notebooks/``.
+A quick run never touches the tracked full-resolution figures: its figures go to ``build/figures-quick/`` (as
+``make notebooks`` does), its copies to ``build/notebooks-quick/``. ``ROTORLIB_FIGURES`` names another figure folder
+(never ``figures/`` for a quick run). The notebooks in ``notebooks/`` stay clean. Long sweeps are cached in
+``.cache/`` keyed by their inputs, so a second run reuses them and recomputes only what changed. At the end of a full
+run of every notebook, every figure listed in ``figures/README.md`` must have been written by this run, and every PNG
+in the figure folder must be listed (no stale files), or the command fails.
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ import os
 import re
 import sys
 import time
+from collections.abc import Mapping
 from pathlib import Path
 
 import nbformat
@@ -25,7 +28,36 @@ from nbclient import NotebookClient
 
 REPO = Path(__file__).resolve().parent.parent
 NOTEBOOKS = REPO / "notebooks"
+FIGURES = REPO / "figures"  # tracked, full resolution only
+QUICK_FIGURES = REPO / "build" / "figures-quick"
 BUILD = REPO / "build" / "notebooks"
+QUICK_BUILD = REPO / "build" / "notebooks-quick"
+
+
+class UsageError(Exception):
+    """A setting this command refuses (one line: what, the value, what is allowed)."""
+
+
+def is_quick(flag: bool, environ: Mapping[str, str]) -> bool:
+    """Quick mode if ``--quick`` is given or ``QUICK=1`` is in the environment (the notebooks' own switch)."""
+    value = environ.get("QUICK", "")
+    if value not in ("", "0", "1"):
+        raise UsageError(f"QUICK={value!r} in the environment: allowed are 1 (quick), 0 or unset (full resolution)")
+    return flag or value == "1"
+
+
+def destinations(quick: bool, environ: Mapping[str, str]) -> tuple[Path, Path]:
+    """Absolute (figure folder, executed-copy folder) of a run.
+
+    The figure folder is ``ROTORLIB_FIGURES`` if set (relative to the current folder), else ``figures/`` for a full
+    run and ``build/figures-quick/`` for a quick one; a quick run is refused a folder in ``figures/``. Absolute,
+    because the kernels run in ``notebooks/``.
+    """
+    figures = Path(environ.get("ROTORLIB_FIGURES") or (QUICK_FIGURES if quick else FIGURES)).resolve()
+    if quick and figures.is_relative_to(FIGURES.resolve()):
+        raise UsageError(f"ROTORLIB_FIGURES={environ['ROTORLIB_FIGURES']!r} is in {FIGURES}, which holds the "
+                         "full-resolution figures: a quick run writes elsewhere (unset it: build/figures-quick)")
+    return figures, (QUICK_BUILD if quick else BUILD)
 
 
 def listed_figures(readme: Path) -> list[str]:
@@ -38,15 +70,21 @@ def listed_figures(readme: Path) -> list[str]:
 def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("only", nargs="*", help="notebook number prefixes to run (default: all)")
-    ap.add_argument("--quick", action="store_true", help="run at the CI resolution (QUICK=1)")
+    ap.add_argument("--quick", action="store_true",
+                    help="run at the CI resolution (QUICK=1, also set by QUICK=1 in the environment)")
     args = ap.parse_args(argv)
+    try:
+        quick = is_quick(args.quick, os.environ)
+        figures, build = destinations(quick, os.environ)
+    except UsageError as exc:
+        print(f"run_notebooks: {exc}", file=sys.stderr)
+        return 2
 
-    os.environ["QUICK"] = "1" if args.quick else "0"
+    os.environ["QUICK"] = "1" if quick else "0"  # the kernels inherit these
     os.environ.setdefault("MPLBACKEND", "Agg")
-    figures = Path(os.environ.get("ROTORLIB_FIGURES", REPO / "figures"))
     os.environ["ROTORLIB_FIGURES"] = str(figures)
     figures.mkdir(parents=True, exist_ok=True)
-    BUILD.mkdir(parents=True, exist_ok=True)
+    build.mkdir(parents=True, exist_ok=True)
 
     books = sorted(p for p in NOTEBOOKS.glob("[0-9][0-9]_*.ipynb"))
     if args.only:
@@ -64,16 +102,17 @@ def main(argv: list[str]) -> int:
         try:
             client.execute()
         except Exception as exc:  # report which notebook and keep the executed copy for inspection
-            nbformat.write(nb, BUILD / p.name)
+            nbformat.write(nb, build / p.name)
             print(f"FAILED {p.name} after {time.perf_counter() - t0:.1f} s: {type(exc).__name__}", file=sys.stderr)
             print(str(exc)[-3000:], file=sys.stderr)
             return 1
-        nbformat.write(nb, BUILD / p.name)
+        nbformat.write(nb, build / p.name)
         print(f"{p.name:40s} {time.perf_counter() - t0:8.1f} s", flush=True)
     print(f"{'all notebooks':40s} {time.perf_counter() - total:8.1f} s")
+    print(f"{'quick' if quick else 'full-resolution'} run: figures in {figures}, executed notebooks in {build}")
 
-    if not args.only:
-        listed = listed_figures(figures / "README.md")
+    if not args.only and not quick:  # only a full run of every notebook regenerates every listed figure
+        listed = listed_figures(FIGURES / "README.md")  # the tracked list, wherever this run's figures went
         missing = [f for f in listed if not (figures / f).exists() or (figures / f).stat().st_mtime < start - 1]
         unlisted = sorted(p.name for p in figures.glob("*.png") if p.name not in listed)
         if missing or unlisted:
