@@ -79,7 +79,8 @@ def test_the_git_filter_stores_an_autosaved_explorer_clean(explorer, tmp_path):
     dirty = _autosaved(explorer)
     path = tmp_path / EXPLORER.name
     assert len(nbtool.problems(path, nbformat.writes(dirty))) > 20  # the finding: the suite failed on this file
-    # the exact command `make venv` gives git (filter.nbstrip.clean), run from the repository as git runs it
+    # the command `make venv` gives git (filter.nbstrip.clean, with this interpreter), run from the repository as git
+    # runs it, in a C locale
     run = subprocess.run([sys.executable, "tools/nbtool.py", "strip"], cwd=paths.REPO, check=True,
                          input=nbformat.writes(dirty).encode(), capture_output=True, env=dict(os.environ, LANG="C"))
     stored = run.stdout.decode("utf-8")
@@ -101,7 +102,8 @@ def test_the_git_filter_stores_an_autosaved_explorer_clean(explorer, tmp_path):
 
 # jupyter_server validates a configured hook twice and warns the second time that it overrides itself
 @pytest.mark.filterwarnings("ignore:Overriding existing pre_save_hook")
-def test_the_lab_save_hook_saves_an_autosaved_explorer_as_it_was_committed(explorer, tmp_path):
+@pytest.mark.parametrize("joined", [True, False], ids=["sources as strings (JupyterLab)", "sources as lines"])
+def test_the_lab_save_hook_saves_an_autosaved_explorer_as_it_was_committed(explorer, tmp_path, joined):
     from jupyter_server.services.contents.filemanager import FileContentsManager
 
     config = PyFileConfigLoader("jupyter_server_config.py", path=str(paths.REPO / "tools" / "jupyter")).load_config()
@@ -113,8 +115,10 @@ def test_the_lab_save_hook_saves_an_autosaved_explorer_as_it_was_committed(explo
     # a session at full resolution prints other checked text than the QUICK=1 references nbval compares
     for outputs in _checked(dirty).values():
         outputs[0].text = "full-resolution text\n"
-    cm.save({"type": "notebook", "format": "json", "content": json.loads(nbformat.writes(dirty))},
-            "notebooks/08_explorer.ipynb")
+    content = json.loads(nbformat.writes(dirty))
+    for cell in content["cells"] if joined else []:
+        cell["source"] = "".join(cell["source"])
+    cm.save({"type": "notebook", "format": "json", "content": content}, "notebooks/08_explorer.ipynb")
     saved = (tmp_path / "notebooks" / EXPLORER.name).read_text(encoding="utf-8")
     assert nbtool.problems(EXPLORER, saved) == []
     assert saved == EXPLORER.read_text(encoding="utf-8")  # the checked outputs on disk survive, nothing else changes
