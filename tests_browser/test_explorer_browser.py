@@ -47,11 +47,9 @@ UPDATE_TIMEOUT = 180  # s: one slider move; a phase move recomputes the cascade 
 # (windowing would leave cells that are scrolled out of view unrendered), the notebook's kernel started without
 # asking (JupyterLab asks by default), no news or update checks (no network)
 LAB_SETTINGS = {
-    "@jupyterlab/docmanager-extension/plugin.jupyterlab-settings": {"autosave": False},
-    "@jupyterlab/notebook-extension/tracker.jupyterlab-settings": {"windowingMode": "none",
-                                                                    "autoStartDefaultKernel": True},
-    "@jupyterlab/apputils-extension/notification.jupyterlab-settings": {"fetchNews": "false",
-                                                                         "checkForUpdates": False},
+    "@jupyterlab/docmanager-extension:plugin": {"autosave": False},
+    "@jupyterlab/notebook-extension:tracker": {"windowingMode": "none", "autoStartDefaultKernel": True},
+    "@jupyterlab/apputils-extension:notification": {"fetchNews": "false", "checkForUpdates": False},
 }
 
 
@@ -68,7 +66,7 @@ def _log_tail(path: Path, n: int = 40) -> str:
 
 @pytest.fixture(scope="module")
 def lab():
-    """A JupyterLab server on 127.0.0.1 serving a temporary copy of notebook 08; yields (url, token)."""
+    """A JupyterLab server on 127.0.0.1 serving a temporary copy of notebook 08; yields url, token and the copy."""
     if not Path(CHROMIUM).exists():
         pytest.fail(f"{CHROMIUM} not found: the browser test needs the system's Chromium "
                     "(make test-browser installs it with tools/ensure_chromium.sh)", pytrace=False)
@@ -81,9 +79,11 @@ def lab():
     for cell in nb["cells"]:
         if cell["cell_type"] == "code":
             cell["outputs"], cell["execution_count"] = [], None
-    (root / NOTEBOOK.name).write_text(json.dumps(nb), encoding="utf-8")
-    for name, values in LAB_SETTINGS.items():
-        f = tmp / "lab-settings" / name
+    copy = root / NOTEBOOK.name
+    copy.write_text(json.dumps(nb), encoding="utf-8")
+    for plugin, values in LAB_SETTINGS.items():  # <settings dir>/<package>/<plugin>.jupyterlab-settings
+        package, name = plugin.split(":")
+        f = tmp / "lab-settings" / package / f"{name}.jupyterlab-settings"
         f.parent.mkdir(parents=True, exist_ok=True)
         f.write_text(json.dumps(values))
     port, token = _free_port(), os.urandom(16).hex()
@@ -121,7 +121,12 @@ def lab():
                 pytest.fail(f"JupyterLab did not answer on {url} within {SERVER_START_TIMEOUT} s; its log:\n"
                             f"{_log_tail(log)}", pytrace=False)
             time.sleep(0.2)  # polling interval of the readiness check, not a wait for something to happen
-        yield url, token
+        for plugin, values in LAB_SETTINGS.items():  # the server reads them (a misnamed file would be ignored)
+            with urllib.request.urlopen(f"{url}/lab/api/settings/{plugin}?token={token}", timeout=10) as r:
+                got = json.load(r).get("settings", {})
+            if any(got.get(k) != v for k, v in values.items()):
+                pytest.fail(f"JupyterLab does not use the test's settings for {plugin}: {got}", pytrace=False)
+        yield url, token, copy
     finally:
         proc.terminate()  # jupyter_server shuts its kernels down on SIGTERM
         try:
@@ -260,7 +265,8 @@ def _move(page, slider: str, key: str, expect_text: str) -> dict:
 
 
 def test_explorer_in_chromium(lab, browser_page):
-    url, token = lab
+    url, token, copy = lab
+    written = copy.read_bytes()
     page, errors = browser_page
     page.goto(f"{url}/lab/tree/{NOTEBOOK.name}?token={token}")
     _wait_for(page, ".jp-Notebook .jp-CodeCell", "notebook 08 opened in JupyterLab", SERVER_START_TIMEOUT)
@@ -268,6 +274,9 @@ def test_explorer_in_chromium(lab, browser_page):
 
     _wait_for(page, f".jp-OutputArea-output {SLIDER}", "the explorer's sliders", UPDATE_TIMEOUT)
     page.evaluate(INSTRUMENT_JS, SLIDER)
+    n_quick = len(range(600, 16001, 400))  # the notebook's QUICK cascade: the kernel saw QUICK=1
+    _wait_for(page, STATUS, "the explorer's help text naming the quick cascade", UPDATE_TIMEOUT,
+              has_text=f"cascade ({n_quick} speeds)")
     _wait_for(page, PICTURE, "the explorer's figure", UPDATE_TIMEOUT)
     _wait_for(page, TEXT, "the explorer's text at the default speed", UPDATE_TIMEOUT, has_text="Speed 5,000 rev/min")
 
@@ -285,3 +294,4 @@ def test_explorer_in_chromium(lab, browser_page):
     assert speed["old"] != speed["new"] and phase["old"] != phase["new"]
     assert failed == 0, "the explorer says an update failed"
     assert not errors, f"the browser reported {len(errors)} errors: {errors}"
+    assert copy.read_bytes() == written, "JupyterLab saved the notebook: its autosave must be off in the test"
