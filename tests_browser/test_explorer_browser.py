@@ -189,6 +189,7 @@ EXPLORER = "[data-test=explorer]"
 PICTURE = f"{EXPLORER} .widget-output img"
 TEXT = f"{EXPLORER} .widget-html pre"  # the explorer's text beside the figure (ExplorerState.summary)
 STATUS = f"{EXPLORER} .widget-html"
+KERNEL_STATUS = ".jp-StatusBar-TextItem[title^='Change kernel']"  # "Python 3 (ipykernel) | Idle"
 
 
 def _fail(page, message: str) -> None:
@@ -258,9 +259,12 @@ def _move(page, slider: str, key: str, expect_text: str) -> dict:
               f"says: {page.locator(STATUS).all_inner_texts()}")
     _wait_for(page, TEXT, f"{slider}: the explorer's text after {key} saying {expect_text!r}", UPDATE_TIMEOUT,
               has_text=expect_text)
-    digest = lambda src: hashlib.sha256(src.encode()).hexdigest()[:12]  # noqa: E731
-    # the explorer's own account of the update, timed in the kernel: the rest of the latency is the page's
+    # the kernel's idle status comes after every widget message of the update (iopub is ordered): then the status
+    # line is this update's, the explorer's own account of it timed in the kernel (the rest is transport and page)
+    _wait_for(page, KERNEL_STATUS, f"{slider}: the kernel idle again after the update", UPDATE_TIMEOUT,
+              has_text="| Idle")
     status = page.locator(STATUS, has_text="Updated in").first.inner_text().strip()
+    digest = lambda src: hashlib.sha256(src.encode()).hexdigest()[:12]  # noqa: E731
     return {"latency_ms": got["latency"], "old": digest(old), "new": digest(got["src"]), "kernel": status}
 
 
