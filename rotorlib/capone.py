@@ -76,6 +76,7 @@ import numba
 import numpy as np
 from scipy.optimize import brentq
 
+from . import checks
 from .description import JournalBearing
 from .errors import ContactError, InputError
 
@@ -271,12 +272,7 @@ def _states(x, y, dx, dy) -> tuple[tuple[int, ...], list[np.ndarray]]:
     """Broadcast and check a state; return its shape and four flat contiguous float64 arrays."""
     arrs = []
     for name, v in (("x", x), ("y", y), ("dx", dx), ("dy", dy)):
-        try:
-            a = np.asarray(v, dtype=np.float64)
-        except (TypeError, ValueError) as exc:
-            raise InputError(
-                f"capone: {name} = {v!r} is not a real number or array: allowed: real floats"
-            ) from exc
+        a = checks.real_array(v, "capone", name)  # a string "0.1" would convert silently
         if not np.all(np.isfinite(a)):
             bad = a[~np.isfinite(a)].ravel()[0]
             raise InputError(

@@ -13,13 +13,17 @@ import hashlib
 import json
 import math
 import numbers
+import re
 import tomllib
+import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .errors import InputError, RotorFileError
+import numpy as np
+
+from .errors import InputError, PlausibilityWarning, RotorFileError
 
 __all__ = [
     "Damping",
@@ -196,6 +200,7 @@ class Rotor:
         values = {k: getattr(self.journal, k) for k in film}
         values |= {k: _plain(v) for k, v in changes.items()}
         t = ck.table("journal", {"node": self.journal.node, **values}, "journal")
+        _check_clearance(ck, t)
         return self.replace(journal=dataclasses.replace(self.journal, **{k: t[k] for k in changes}))
 
     def with_unbalance(self, me: float | tuple[float, ...], phase_deg: float | tuple[float, ...]) -> Rotor:
@@ -208,9 +213,8 @@ class Rotor:
         [0.0, 180.0]
         """
         n = len(self.unbalances)
-        # numbers.Real also takes numpy scalars (np.int64 is no int); values get the file's checks
-        mes = (me,) * n if isinstance(me, numbers.Real) else tuple(me)
-        phases = (phase_deg,) * n if isinstance(phase_deg, numbers.Real) else tuple(phase_deg)
+        mes = _per_unbalance(self.name, "me", me, n)
+        phases = _per_unbalance(self.name, "phase_deg", phase_deg, n)
         if len(mes) != n or len(phases) != n:
             raise RotorFileError(
                 f"{self.name}: with_unbalance got {len(mes)} magnitudes and {len(phases)} phases for "
@@ -243,11 +247,25 @@ class Rotor:
         return hashlib.sha256(text.encode()).hexdigest()
 
 
+def _per_unbalance(name: str, key: str, value: Any, n: int) -> tuple[Any, ...]:
+    """One value for all unbalances (a number, numpy scalar or 0-d array) or a sequence of them, as a tuple."""
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    # numbers.Real also takes numpy scalars (np.int64 is no int); the values get the file's checks afterwards
+    if isinstance(value, numbers.Real):
+        return (value,) * n
+    if isinstance(value, str | bytes | Mapping) or not hasattr(value, "__iter__"):
+        raise RotorFileError(f"{name}: with_unbalance: {key} = {value!r}: allowed: a number (for every "
+                             f"unbalance) or a sequence of {n} numbers")
+    return tuple(value)
+
+
 # --------------------------------------------------------------------------------------------------------------
 # Parsing and validation
 # --------------------------------------------------------------------------------------------------------------
 
-_REAL = (int, float)
+_REAL = numbers.Real  # numpy floats and ints too (a dictionary built by a script); bool is refused below
+_INT = numbers.Integral
 
 # key -> (python types, required?, check, what is allowed); checks see the converted value
 _POS = (lambda v: v > 0, "a number > 0")
@@ -271,12 +289,12 @@ _SCHEMA: dict[str, dict[str, tuple]] = {
         "E": (_REAL, True, _POS),
         "G": (_REAL, True, _POS),
         "density": (_REAL, True, _NONNEG),
-        "elements": (int, False, _POS_INT),
+        "elements": (_INT, False, _POS_INT),
         "lmm": (bool, False, _BOOL),
         "source": (str, False, _TEXT),
     },
     "points": {
-        "node": (int, True, _POS_INT),
+        "node": (_INT, True, _POS_INT),
         "label": (str, False, _TEXT),
         "mass": (_REAL, False, _POS),
         "Jd": (_REAL, False, _NONNEG),
@@ -288,7 +306,7 @@ _SCHEMA: dict[str, dict[str, tuple]] = {
         "source": (str, False, _TEXT),
     },
     "bearings": {
-        "node": (int, True, _POS_INT),
+        "node": (_INT, True, _POS_INT),
         "label": (str, False, _TEXT),
         "kxx": (_REAL, True, _NONNEG),
         "kyy": (_REAL, True, _NONNEG),
@@ -297,7 +315,7 @@ _SCHEMA: dict[str, dict[str, tuple]] = {
         "source": (str, False, _TEXT),
     },
     "journal": {
-        "node": (int, True, _POS_INT),
+        "node": (_INT, True, _POS_INT),
         "diameter": (_REAL, True, _POS),
         "length": (_REAL, True, _POS),
         "clearance": (_REAL, True, _POS),
@@ -313,7 +331,7 @@ _SCHEMA: dict[str, dict[str, tuple]] = {
         "source": (str, False, _TEXT),
     },
     "unbalance": {
-        "node": (int, True, _POS_INT),
+        "node": (_INT, True, _POS_INT),
         "me": (_REAL, True, _NONNEG),
         "phase_deg": (_REAL, False, _ANY_REAL),
         "source": (str, False, _TEXT),
@@ -369,11 +387,11 @@ class _Checker:
             ok_type = isinstance(v, types) and (types is bool or not isinstance(v, bool))
             if not ok_type:
                 raise self.fail(f"{key}.{k}", v, allowed)
-            if isinstance(v, float) and not math.isfinite(v):
+            if types is _REAL and not math.isfinite(v):
                 raise self.fail(f"{key}.{k}", v, allowed)
             if not check(v):
                 raise self.fail(f"{key}.{k}", v, allowed)
-            out[k] = float(v) if types is _REAL else v
+            out[k] = float(v) if types is _REAL else int(v) if types is _INT else v
         return out
 
 
@@ -383,6 +401,106 @@ _MISSING = object()
 def _plain(value: Any) -> Any:
     """A numpy scalar as the Python number the checks expect (a bool stays a bool: refused)."""
     return value.item() if hasattr(value, "item") and not isinstance(value, bool) else value
+
+
+def _check_clearance(ck: _Checker, t: dict[str, Any]) -> None:
+    """A radial clearance at least the journal's radius leaves no journal in the bore: refuse it."""
+    radius = t["diameter"] / 2
+    if t["clearance"] >= radius:
+        raise ck.fail("journal.clearance", t["clearance"], f"a radial clearance less than the journal radius "
+                                                           f"diameter / 2 = {radius:g} m (about 1e-3 of it in "
+                                                           "practice)")
+
+
+# Plausible ranges (SI), each wide enough for every machine from a dental drill to a turbine-generator set, so that
+# a value outside is most likely a unit slip (mm, GPa, g/cm^3, cP, g mm written as SI). A value outside only warns:
+# a description may be a thought experiment. name -> (low, high, why)
+_PLAUSIBLE: dict[str, tuple[float, float, str]] = {
+    # shafts and journals of real machines: 0.5 mm (micro-turbines, drills) to 3 m (the largest generator rotors)
+    "diameter": (5e-4, 3.0, "shaft, journal and disc diameters of real machines"),
+    # a section is part of a shaft: 0.1 mm (a thin collar) to 20 m (a long generator rotor body)
+    "length": (1e-4, 20.0, "shaft section lengths of real machines"),
+    # polymers (~1e9) to diamond (1.2e12); 210 means GPa, 2.1e5 MPa
+    "E": (1e8, 1.2e12, "Young's moduli of engineering materials"),
+    # balsa (~100) to osmium (22,600); 7.8 means g/cm^3
+    "density": (100.0, 25e3, "densities of solids"),
+    # the FEM matrices are dense: memory grows with the square, eigenvalues with the cube (the paper uses 26)
+    "elements": (1, 1000, "FEM elements per section (dense matrices)"),
+    # Earth's 9.81; a value of 981 is cm/s^2
+    "gravity": (0.0, 100.0, "gravitational accelerations"),
+    # stiffest rolling-element bearings ~1e10 N/m; stiff springs standing for rigid supports stay below 1e13
+    "k": (0.0, 1e13, "bearing stiffnesses (N/m)"),
+    # squeeze-film and oil-film dampers ~1e3..1e7 N s/m
+    "c": (0.0, 1e9, "bearing dampings (N s/m)"),
+    # light oils at 100 C (~2e-3) to heavy oils cold (~1), water ~1e-3; 40 means cP (mPa s)
+    "viscosity": (1e-4, 10.0, "viscosities of lubricants (Pa s)"),
+    # radial clearance over journal radius: ~1e-3 in practice (the rig's 0.024 is large); Reynolds' thin film needs
+    # c << R, and below 1e-4 the clearance is finer than a ground journal's surface finish
+    "clearance/radius": (1e-4, 0.1, "radial clearance over journal radius of plain bearings"),
+    # Capone's force is a short-bearing model (L/D up to about 1)
+    "length/diameter": (0.0, 2.0, "L/D of the short-bearing oil-film model"),
+}
+
+
+def _implausible(rotor: Rotor, where: str) -> list[str]:
+    """One note per value outside :data:`_PLAUSIBLE` (or out of proportion with the shaft), naming it and why."""
+    notes: list[str] = []
+
+    def check(key: str, value: float, rule: str, ratio: float | None = None) -> None:
+        lo, hi, why = _PLAUSIBLE[rule]
+        x = value if ratio is None else ratio
+        if not lo <= x <= hi:
+            shown = "" if ratio is None else f" ({rule} {ratio:.3g})"
+            notes.append(f"{where}: {key} = {value!r}{shown} is outside {lo:g}..{hi:g}, the range of {why}: a unit "
+                         "slip? (the value is used as given)")
+
+    for i, s in enumerate(rotor.sections, 1):
+        check(f"sections[{i}].length", s.length, "length")
+        check(f"sections[{i}].outer_diameter", s.outer_diameter, "diameter")
+        check(f"sections[{i}].E", s.E, "E")
+        if s.density > 0:  # 0: a massless shaft (the paper's assumption (a)), on purpose
+            check(f"sections[{i}].density", s.density, "density")
+        check(f"sections[{i}].elements", s.elements, "elements")
+    check("rotor.gravity", rotor.gravity, "gravity")
+    for i, b in enumerate(rotor.bearings, 1):
+        for k in ("kxx", "kyy"):
+            check(f"bearings[{i}].{k}", getattr(b, k), "k")
+        for k in ("cxx", "cyy"):
+            check(f"bearings[{i}].{k}", getattr(b, k), "c")
+    j = rotor.journal
+    if j is not None:
+        check("journal.diameter", j.diameter, "diameter")
+        check("journal.viscosity", j.viscosity, "viscosity")
+        check("journal.clearance", j.clearance, "clearance/radius", 2 * j.clearance / j.diameter)
+        check("journal.length", j.length, "length/diameter", j.length / j.diameter)
+    # masses and inertias against the shaft: a point 300 times the whole shaft's mass (the rig's discs are 1.4
+    # times it, Case 2's 4.5) or with a radius of gyration sqrt(J / m) longer than the shaft is kg for g, or
+    # kg mm^2 for kg m^2
+    total_length = sum(s.length for s in rotor.sections)
+    with np.errstate(over="ignore", invalid="ignore"):  # a 1e300 m diameter has been noted above; no overflow here
+        shaft_mass = float(sum(np.pi / 4 * (np.float64(s.outer_diameter) ** 2 - np.float64(s.inner_diameter) ** 2)
+                               * s.density * s.length for s in rotor.sections))
+    for i, p in enumerate(rotor.points, 1):
+        if shaft_mass > 0 and p.mass > 300 * shaft_mass:
+            notes.append(f"{where}: points[{i}].mass = {p.mass!r} is {p.mass / shaft_mass:.3g} times the mass of the "
+                         f"whole shaft ({shaft_mass:.3g} kg; real discs are a few times it): a unit slip (g as kg)?")
+        for k in ("Jd", "Jp"):
+            r = math.sqrt(getattr(p, k) / p.mass)
+            if r > total_length:
+                notes.append(f"{where}: points[{i}].{k} = {getattr(p, k)!r} gives a radius of gyration sqrt({k} / mass)"
+                             f" = {r:.3g} m, longer than the whole shaft ({total_length:.3g} m): a unit slip (kg mm^2 "
+                             "as kg m^2)?")
+    # an unbalance moves the mass centre of the rotor by me / M; it cannot move it beyond the rotor's largest radius
+    mass = shaft_mass + sum(p.mass for p in rotor.points)
+    # (a point's radius from Jp = m r^2 / 2, a solid disc's)
+    radius = max([s.outer_diameter / 2 for s in rotor.sections] + ([j.diameter / 2] if j else [])
+                 + [math.sqrt(2 * p.Jp / p.mass) for p in rotor.points])
+    for i, u in enumerate(rotor.unbalances, 1):
+        if mass > 0 and u.me > mass * radius:
+            notes.append(f"{where}: unbalance[{i}].me = {u.me!r} kg m would put the mass centre of the whole rotor "
+                         f"({mass:.3g} kg) {u.me / mass:.3g} m off its axis, beyond the largest radius "
+                         f"({radius:.3g} m): a unit slip (g mm as kg m)?")
+    return notes
 
 
 def load_rotor(path: str | Path) -> Rotor:
@@ -409,6 +527,8 @@ def load_rotor(path: str | Path) -> Rotor:
     >>> rotor.n_nodes, rotor.journal.node, [p.mass for p in rotor.points][:2]
     (6, 5, [0.0439, 0.02343])
     """
+    if not isinstance(path, str | Path):
+        raise RotorFileError(f"load_rotor: path = {path!r}: allowed: a path to a rotor TOML file (str or Path)")
     p = Path(path)
     if not p.exists() and not p.is_absolute():
         alt = Path(__file__).resolve().parent.parent / p
@@ -417,14 +537,29 @@ def load_rotor(path: str | Path) -> Rotor:
     if not p.exists():
         raise RotorFileError(f"{path}: no such file: allowed: a path to a rotor TOML file")
     try:
-        data = tomllib.loads(p.read_text(encoding="utf-8"))
+        raw = p.read_bytes()
+        text = raw.decode("utf-8")
     except (OSError, UnicodeDecodeError) as exc:  # a directory, no permission, not UTF-8 (TOML is)
         raise RotorFileError(
             f"{p.name}: cannot be read ({exc}): allowed: a readable UTF-8 TOML file"
         ) from exc
+    if text.startswith("\ufeff"):
+        # some Windows editors write one; TOML forbids it and tomllib reports an "invalid statement" at line 1
+        raise RotorFileError(f"{p.name}: starts with a UTF-8 byte order mark (BOM, bytes EF BB BF): allowed: "
+                             "UTF-8 without BOM (save the file as plain UTF-8)")
+    try:
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise RotorFileError(f"{p.name}: not valid TOML ({exc}): allowed: a TOML file per data/README.md") from exc
-    return rotor_from_dict(data, where=p.name, source=str(p))
+        # tomllib names the line; show its text too, so the key is in the message
+        m = re.search(r"at line (\d+)", str(exc))
+        lines = text.splitlines()
+        shown = f": {lines[int(m[1]) - 1].strip()!r}" if m and 0 < int(m[1]) <= len(lines) else ""
+        raise RotorFileError(f"{p.name}: not valid TOML ({exc}{shown}): allowed: a TOML file per data/README.md"
+                             ) from exc
+    rotor, notes = _build(data, p.name, str(p))
+    for note in notes:
+        warnings.warn(note, PlausibilityWarning, stacklevel=2)
+    return rotor
 
 
 def rotor_from_dict(data: Mapping[str, Any], where: str = "<dict>", source: str = "") -> Rotor:
@@ -442,7 +577,20 @@ def rotor_from_dict(data: Mapping[str, Any], where: str = "<dict>", source: str 
     Traceback (most recent call last):
     ...
     rotorlib.errors.RotorFileError: <dict>: sections[1].length = -1.0: allowed: a number > 0
+
+    Values that are valid but far outside what real rotors have (a unit slip, most likely: a diameter in mm
+    written as m) load with a :class:`~rotorlib.errors.PlausibilityWarning` naming the value and the range.
     """
+    rotor, notes = _build(data, where, source)
+    for note in notes:
+        warnings.warn(note, PlausibilityWarning, stacklevel=2)
+    return rotor
+
+
+def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, list[str]]:
+    """The checked rotor and the plausibility notes on it (warned by the public callers)."""
+    if not isinstance(where, str):
+        raise InputError(f"rotor_from_dict: where = {where!r}: allowed: a string (the name shown in errors)")
     ck = _Checker(where)
     if not isinstance(data, Mapping):
         raise ck.fail("(top level)", data, "a table of tables")
@@ -465,6 +613,12 @@ def rotor_from_dict(data: Mapping[str, Any], where: str = "<dict>", source: str 
         t = ck.table("sections", s, f"sections[{i}]")
         nu = t["E"] / (2 * t["G"]) - 1
         if not -1 < nu <= 0.5:
+            lo, hi, _ = _PLAUSIBLE["E"]
+            if not lo <= t["E"] <= hi:  # E itself is off (1e30): name it, not G
+                raise ck.fail(f"sections[{i}].E", t["E"], f"a Young's modulus that makes G = {t['G']:g} Pa a shear "
+                                                          f"modulus (E / (2 G) - 1, the Poisson ratio, here {nu:.3g}, "
+                                                          f"in (-1, 0.5]); engineering materials have E in "
+                                                          f"{lo:g}..{hi:g} Pa")
             raise ck.fail(f"sections[{i}].G", t["G"], f"a shear modulus with E / (2 G) - 1 (Poisson ratio, here "
                                                    f"{nu:.3g}) in (-1, 0.5], i.e. E/3 <= G < inf")
         di = t.get("inner_diameter", 0.0)
@@ -500,11 +654,20 @@ def rotor_from_dict(data: Mapping[str, Any], where: str = "<dict>", source: str 
                                      "(this one lies on an FEM-only end stub)")
         return node
 
+    def once(seen: dict[int, int], table: str, i: int, node: int, what: str) -> None:
+        # two entries at one node would be summed silently by the matrix assembly
+        if node in seen:
+            raise ck.fail(f"{table}[{i}].node", node, f"one [[{table}]] entry per node ({table}[{seen[node]}] is at "
+                                                      f"node {node} already): {what}")
+        seen[node] = i
+
     points = []
+    point_at: dict[int, int] = {}
     for i, p in enumerate(data.get("points", []), 1):
         key = f"points[{i}]"
         t = ck.table("points", p, key)
         node = check_node(f"{key}.node", t["node"])
+        once(point_at, "points", i, node, "give the mass and inertias of everything at a node in one entry")
         given = {k for k in ("mass", "Jd", "Jp") if k in t}
         geom = {k for k in ("outer_diameter", "inner_diameter", "width", "density") if k in t}
         if given and geom:
@@ -530,9 +693,11 @@ def rotor_from_dict(data: Mapping[str, Any], where: str = "<dict>", source: str 
         return LinearBearing(node, t["kxx"], t["kyy"], t.get("cxx", 0.0), t.get("cyy", 0.0), t.get("label", ""))
 
     bearings = []
+    bearing_at: dict[int, int] = {}
     for i, b in enumerate(data.get("bearings", []), 1):
         t = ck.table("bearings", b, f"bearings[{i}]")
         bearings.append(bearing(t, check_node(f"bearings[{i}].node", t["node"])))
+        once(bearing_at, "bearings", i, t["node"], "add the stiffnesses and dampings of springs in parallel into one")
 
     journal = None
     if "journal" in data:
@@ -541,14 +706,17 @@ def rotor_from_dict(data: Mapping[str, Any], where: str = "<dict>", source: str 
         spring = None
         if "spring" in t:
             spring = bearing(ck.table("journal.spring", t["spring"], "journal.spring"), node)
+        _check_clearance(ck, t)
         journal = JournalBearing(node, t["diameter"], t["length"], t["clearance"], t["viscosity"], spring)
         if any(b.node == node for b in bearings):
             raise ck.fail("journal.node", node, "a node without a linear bearing (put its spring in journal.spring)")
 
     unbalances = []
+    unbalance_at: dict[int, int] = {}
     for i, u in enumerate(data.get("unbalance", []), 1):
         t = ck.table("unbalance", u, f"unbalance[{i}]")
         unbalances.append(Unbalance(check_node(f"unbalance[{i}].node", t["node"]), t["me"], t.get("phase_deg", 0.0)))
+        once(unbalance_at, "unbalance", i, t["node"], "add the unbalances at a node as vectors into one")
 
     damping = None
     if "damping" in data:
@@ -567,7 +735,7 @@ def rotor_from_dict(data: Mapping[str, Any], where: str = "<dict>", source: str 
     if "lmm" in data:
         shaft_mass = ck.table("lmm", data["lmm"], "lmm").get("shaft_mass", "massless")
 
-    return Rotor(
+    rotor = Rotor(
         name=head["name"],
         sections=tuple(sections),
         points=tuple(points),
@@ -579,6 +747,7 @@ def rotor_from_dict(data: Mapping[str, Any], where: str = "<dict>", source: str 
         gravity=head.get("gravity", 9.81),
         source=source,
     )
+    return rotor, _implausible(rotor, where)
 
 
 def rotor_from_plain(data: dict[str, Any]) -> Rotor:

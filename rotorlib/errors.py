@@ -11,6 +11,17 @@ class RotorlibError(Exception):
     """Base class of every error rotorlib raises on purpose."""
 
 
+class RotorlibWarning(UserWarning):
+    """Base class of every warning rotorlib issues."""
+
+
+class PlausibilityWarning(RotorlibWarning):
+    """A value of a rotor description is valid but far outside what real rotors have: a unit slip, most likely.
+
+    The message names the value, the range it was compared with and why that range (``data/README.md``).
+    """
+
+
 class RotorFileError(RotorlibError, ValueError):
     """A rotor description (TOML file or dictionary) is malformed."""
 

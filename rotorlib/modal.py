@@ -16,6 +16,7 @@ import numpy as np
 import scipy.linalg as sla
 from scipy.optimize import brentq
 
+from . import checks
 from .description import Rotor
 from .errors import InputError
 from .model import LinearModel, build_model
@@ -124,9 +125,13 @@ def modal(
     >>> [round(float(f), 2) for f in r.frequencies_hz[:4]], r.whirl[:4]
     ([13.59, 13.97, 40.07, 46.91], ['BW', 'FW', 'BW', 'FW'])
     """
-    if not np.isfinite(speed_rpm) or speed_rpm < 0:
-        raise InputError(f"modal: speed_rpm = {speed_rpm}: allowed: a finite speed >= 0 rev/min")
-    m = _as_model(rotor_or_model, model, journal)
+    speed_rpm = checks.speed_rpm(speed_rpm, "modal", zero=True)
+    m = _as_model(checks.rotor(rotor_or_model, "modal"), model, journal)
+    for name, extra in (("extra_stiffness", extra_stiffness), ("extra_damping", extra_damping)):
+        if extra is not None:
+            a = checks.real_array(extra, "modal", name)
+            if a.shape != m.M.shape or not np.all(np.isfinite(a)):
+                raise InputError(f"modal: {name} of shape {a.shape}: allowed: a finite {m.M.shape} array (n_dof)")
     omega = speed_rpm * np.pi / 30
     K = m.K if extra_stiffness is None else m.K + extra_stiffness
     C = m.C if extra_damping is None else m.C + extra_damping
@@ -208,10 +213,9 @@ def campbell(
     >>> bool(np.all(np.diff(c.forward_hz[:, 0]) > 0)), bool(np.all(np.diff(c.backward_hz[:, 0]) < 0))
     (True, True)
     """
-    speeds = np.asarray(speeds_rpm, dtype=float)
-    if speeds.ndim != 1 or len(speeds) < 2 or np.any(np.diff(speeds) <= 0) or speeds[0] < 0:
-        raise InputError("campbell: speeds_rpm must be an increasing sequence of two or more speeds >= 0 rev/min")
-    m = _as_model(rotor_or_model, model, journal)
+    speeds = checks.speeds(speeds_rpm, "campbell", zero=True, increasing=True, min_size=2)
+    n_modes = checks.positive_int(n_modes, "campbell", "n_modes")
+    m = _as_model(checks.rotor(rotor_or_model, "campbell"), model, journal)
     fw = np.zeros((len(speeds), n_modes))
     bw = np.zeros((len(speeds), n_modes))
     for i, s in enumerate(speeds):

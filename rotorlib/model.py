@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import checks
 from .description import Rotor
 from .errors import InputError
 from .fem import fem_shaft
@@ -141,8 +142,12 @@ class LinearModel:
         [0, 1, 8, 10, 11, 18]
         """
         for prefix, plane, offset in (("thx", 1, 1), ("thy", 0, 1), ("x", 0, 0), ("y", 1, 0)):
-            if label.startswith(prefix) and label[len(prefix):].isdigit():
-                k = self.mesh_node(int(label[len(prefix):])) - 1
+            if isinstance(label, str) and label.startswith(prefix) and label[len(prefix):].isdigit():
+                node = int(label[len(prefix):])
+                if node not in self._index:
+                    raise InputError(f"{self.kind} model of {self.rotor.name}: DOF {label!r}: node {node} does not "
+                                     f"exist: allowed: description nodes {sorted(self._index)}")
+                k = self.mesh_node(node) - 1
                 return plane * 2 * self.n_nodes + 2 * k + offset
         raise InputError(f"DOF label {label!r} is not understood: allowed: x<node>, y<node>, thx<node>, thy<node>")
 
@@ -262,9 +267,14 @@ def build_model(rotor: Rotor, model: str = "lmm", journal: str = "oil") -> Linea
     >>> m.n_dof, m.kind, m.journal
     (20, 'lmm', 'oil')
     """
-    if journal not in JOURNAL_MODES:
-        raise InputError(f"journal = {journal!r}: allowed: one of {JOURNAL_MODES}")
-    z, mesh_nodes, index, Kx, Mx, Px = _structure(rotor, model)
+    checks.rotor(rotor, "build_model", model=False)
+    checks.choice(model, MODELS, "build_model", "model")
+    checks.choice(journal, JOURNAL_MODES, "build_model", "journal")
+    try:
+        z, mesh_nodes, index, Kx, Mx, Px = _structure(rotor, model)
+    except OverflowError:  # a 1e300 m diameter: the plausibility warning of the description named it
+        raise InputError(f"build_model: {rotor.name}: a section's matrices overflow: allowed: descriptions with "
+                         "values in the ranges of data/README.md") from None
     n = len(z)
     M = plane_to_full(Mx)
     K = plane_to_full(Kx)
@@ -287,6 +297,10 @@ def build_model(rotor: Rotor, model: str = "lmm", journal: str = "oil") -> Linea
     if rotor.damping is not None:
         alpha, beta = _rayleigh_fit(rotor, model, M, K, C, index, n, jmode)
         C = C + alpha * M + beta * K
+    for name, a in (("M", M), ("K", K), ("J", J), ("C", C)):
+        if not np.all(np.isfinite(a)):  # an absurd value (1e300 m) overflowed: the plausibility warning named it
+            raise InputError(f"build_model: {rotor.name}: {name} has non-finite entries (overflow): allowed: "
+                             "descriptions with values in the ranges of data/README.md")
     return LinearModel(rotor, model, jmode, z, mesh_nodes, M, K, J, C, alpha, beta, index)
 
 

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
+from . import checks
 from .capone import capone_scalar_jac, sigma_of
 from .description import Rotor
 from .errors import ContactError, DivergenceError, InputError
@@ -281,19 +282,24 @@ def _coefficients(scheme: NewmarkScheme, dtau: float) -> np.ndarray:
                      dtau * (d / (2 * a) - 1)])
 
 
-def _check_common(speeds: np.ndarray, steps_per_rev: int, revolutions: float, discard: float) -> None:
+# what initial_offset allows (integrate, sweep, run-ups)
+OFFSET = "(x, y): two finite numbers, the journal's offset in units of the clearance"
+
+
+def _check_common(speeds: np.ndarray, steps_per_rev: int, revolutions: float, discard: float,
+                  where: str = "integrate") -> None:
     if speeds.ndim != 1 or speeds.size == 0:
-        raise InputError("speeds_rpm: allowed: one speed or a 1-D sequence of speeds (rev/min)")
+        raise InputError(f"{where}: speeds_rpm: allowed: one speed or a 1-D sequence of speeds (rev/min)")
     bad = ~np.isfinite(speeds) | (speeds <= 0)
     if bad.any():
-        raise InputError(f"speed {float(speeds[bad][0])!r} rev/min (index {int(np.argmax(bad))}): allowed: speeds > 0")
-    if not isinstance(steps_per_rev, int | np.integer) or steps_per_rev < 8:
-        raise InputError(f"steps_per_rev = {steps_per_rev!r}: allowed: an integer >= 8")
-    if not (revolutions > 0 and math.isfinite(revolutions)):
-        raise InputError(f"revolutions = {revolutions!r}: allowed: a number of recorded revolutions > 0")
-    if not (discard >= 0 and float(discard).is_integer()):
-        raise InputError(f"discard = {discard!r}: allowed: a whole number of discarded revolutions >= 0 "
-                         "(recording starts at shaft angle 0)")
+        raise InputError(f"{where}: speed {float(speeds[bad][0])!r} rev/min (index {int(np.argmax(bad))}): allowed: "
+                         "speeds > 0")
+    checks.positive_int(steps_per_rev, where, "steps_per_rev", low=8)
+    checks.finite(revolutions, where, "revolutions", low=0, low_open=True,
+                  allowed="a number of recorded revolutions > 0")
+    whole = "a whole number of discarded revolutions >= 0 (recording starts at shaft angle 0)"
+    if not checks.finite(discard, where, "discard", low=0, allowed=whole).is_integer():
+        raise InputError(f"{where}: discard = {discard!r}: allowed: {whole}")
 
 
 def integrate_batch(
@@ -541,8 +547,15 @@ def integrate(
     >>> r.q.shape, r.dofs, bool(r.newton_mean < 4)
     ((128, 2), ('x5', 'y5'), True)
     """
-    _check_common(np.array([speed_rpm], dtype=float), steps_per_rev, revolutions, discard)
-    m = rotor if isinstance(rotor, LinearModel) else build_model(rotor, model, "oil")
+    speed_rpm = checks.finite(speed_rpm, "integrate", "speed_rpm", allowed="speeds > 0 rev/min (one number)")
+    _check_common(np.array([speed_rpm]), steps_per_rev, revolutions, discard)
+    checks.finite(contact_eccentricity, "integrate", "contact_eccentricity", allowed="0 < value <= 1")
+    initial_offset = checks.pair(initial_offset, "integrate", "initial_offset", allowed=OFFSET)
+    if scheme is not None and not isinstance(scheme, NewmarkScheme):
+        raise InputError(f"integrate: scheme = {scheme!r}: allowed: None or a NewmarkScheme")
+    if dofs is not None:
+        dofs = checks.text_sequence(dofs, "integrate", "dofs", allowed="DOF labels such as ('x5', 'y5')")
+    m = rotor if isinstance(checks.rotor(rotor, "integrate"), LinearModel) else build_model(rotor, model, "oil")
     init = _initial_states(m, np.array([float(speed_rpm)]), initial, initial_offset)
     res = integrate_batch(m, np.array([float(speed_rpm)]), revolutions, steps_per_rev, discard, dofs, scheme, init,
                           contact_eccentricity)

@@ -621,6 +621,9 @@ def format_regime_table(rows: Sequence[RegimeRow]) -> str:
     2730 - 3250      fn1          quasi-periodic  fr, fn1, 2fr, fr-fn1
     ranges run from the first to the last computed speed; grid step 10 rev/min
     """
+    if isinstance(rows, RegimeRow) or not isinstance(rows, Sequence):
+        raise InputError(f"format_regime_table: rows = {rows!r:.60}: allowed: a list of RegimeRow "
+                         "(Sweep.regime_table)")
     rows = list(rows)
     for i, r in enumerate(rows):
         if not isinstance(r, RegimeRow):

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import checks
 from .description import Rotor
 from .errors import InputError
 from .model import LinearModel, build_model
@@ -76,9 +77,9 @@ def unbalance_response(
     >>> [round(float(s), -1) for s in r.peak_speeds("x4")]   # in-phase unbalance: two balance resonances, rev/min
     [1730.0, 6590.0]
     """
-    speeds = np.atleast_1d(np.asarray(speeds_rpm, dtype=float))
-    if speeds.ndim != 1 or not np.all(np.isfinite(speeds)) or np.any(speeds < 0):
-        raise InputError("unbalance_response: speeds_rpm: allowed: a 1-D sequence of finite speeds >= 0 rev/min")
+    speeds = checks.speeds(speeds_rpm, "unbalance_response", zero=True)
+    dofs = checks.text_sequence(dofs, "unbalance_response", "dofs", allowed="a list of DOF labels such as ['x4']")
+    checks.rotor(rotor, "unbalance_response")
     m = rotor if isinstance(rotor, LinearModel) else build_model(rotor, model, journal)
     idx = [m.dof(d) for d in dofs]
     Fc, Fs = m.unbalance_force()

@@ -56,6 +56,7 @@ from typing import Any
 import numba
 import numpy as np
 
+from . import checks
 from .cache import atomic_save_npz, cache_path, input_key
 from .capone import capone_force, sigma_of
 from .description import Rotor
@@ -63,6 +64,7 @@ from .errors import ContactError, DivergenceError, InputError
 from .model import LinearModel, build_model
 from .newmark import (
     NEWTON_MAXITER,
+    OFFSET,
     STATUS_CONTACT,
     STATUS_NEWTON,
     STATUS_NONFINITE,
@@ -118,8 +120,8 @@ class SpeedProfile:
     speeds_rpm: tuple[float, ...]
 
     def __post_init__(self) -> None:
-        t = np.asarray(self.times_s, dtype=float)
-        s = np.asarray(self.speeds_rpm, dtype=float)
+        t = checks.real_array(self.times_s, "SpeedProfile", "times_s")
+        s = checks.real_array(self.speeds_rpm, "SpeedProfile", "speeds_rpm")
         if t.ndim != 1 or t.size < 2 or t.size != s.size:
             raise InputError("SpeedProfile: allowed: two or more breakpoints, as many times as speeds")
         if t[0] != 0 or not np.all(np.diff(t) > 0) or not np.all(np.isfinite(t)):
@@ -133,11 +135,19 @@ class SpeedProfile:
     @classmethod
     def constant(cls, speed_rpm: float, duration_s: float) -> SpeedProfile:
         """A constant speed for ``duration_s``."""
-        return cls((0.0, float(duration_s)), (float(speed_rpm), float(speed_rpm)))
+        speed = checks.speed_rpm(speed_rpm, "SpeedProfile.constant")
+        duration = checks.finite(duration_s, "SpeedProfile.constant", "duration_s", low=0, low_open=True)
+        return cls((0.0, duration), (speed, speed))
 
     @classmethod
     def ramp(cls, start_rpm: float, stop_rpm: float, rate_rpm_s: float, hold_s: float = 0.0) -> SpeedProfile:
         """From ``start_rpm`` to ``stop_rpm`` at ``|rate_rpm_s|`` (rev/min per second), optionally held before."""
+        start_rpm = checks.speed_rpm(start_rpm, "SpeedProfile.ramp", name="start_rpm")
+        stop_rpm = checks.speed_rpm(stop_rpm, "SpeedProfile.ramp", name="stop_rpm")
+        hold_s = checks.finite(hold_s, "SpeedProfile.ramp", "hold_s", low=0)
+        if stop_rpm == start_rpm:
+            raise InputError(f"SpeedProfile.ramp: stop_rpm = {stop_rpm!r} = start_rpm: allowed: a speed other than "
+                             "start_rpm (SpeedProfile.constant holds one speed)")
         rate = _rate(rate_rpm_s)
         t1 = abs(stop_rpm - start_rpm) / rate
         if hold_s > 0:
@@ -147,6 +157,9 @@ class SpeedProfile:
     @classmethod
     def up_down(cls, low_rpm: float, high_rpm: float, rate_rpm_s: float, hold_s: float = 0.0) -> SpeedProfile:
         """Run-up from ``low_rpm`` to ``high_rpm`` and run-down back, at ``rate_rpm_s``, held ``hold_s`` at the top."""
+        low_rpm = checks.speed_rpm(low_rpm, "SpeedProfile.up_down", name="low_rpm")
+        high_rpm = checks.speed_rpm(high_rpm, "SpeedProfile.up_down", name="high_rpm")
+        hold_s = checks.finite(hold_s, "SpeedProfile.up_down", "hold_s", low=0)
         rate = _rate(rate_rpm_s)
         if not 0 < low_rpm < high_rpm:
             raise InputError(f"SpeedProfile.up_down: low = {low_rpm!r}, high = {high_rpm!r}: allowed: 0 < low < high")
@@ -201,8 +214,9 @@ class SpeedProfile:
 
 
 def _rate(rate_rpm_s: float) -> float:
-    r = abs(float(rate_rpm_s))
-    if not (math.isfinite(r) and r > 0):
+    r = abs(checks.finite(rate_rpm_s, "SpeedProfile", "rate_rpm_s",
+                          allowed="a finite rate != 0 rev/min per second"))
+    if not r > 0:
         raise InputError(f"SpeedProfile: rate_rpm_s = {rate_rpm_s!r}: allowed: a finite rate != 0 rev/min per second")
     return r
 
@@ -585,6 +599,16 @@ def integrate_profiles(
     ([(1001, 2), (501, 2)], [None, None])
     """
     m = _model_of(rotor, model, journal)
+    if isinstance(profiles, SpeedProfile) or not isinstance(profiles, Sequence):
+        raise InputError(f"integrate_profiles: profiles = {profiles!r:.60}: allowed: a list of one or more "
+                         "SpeedProfile (integrate_profile takes one)")
+    if sample_rate_hz is not None:
+        checks.finite(sample_rate_hz, "integrate_profiles", "sample_rate_hz",
+                      allowed="a rate > 0 Hz, or None (every step)")
+    checks.finite(contact_eccentricity, "integrate_profiles", "contact_eccentricity", allowed="0 < value <= 1")
+    initial_offset = checks.pair(initial_offset, "integrate_profiles", "initial_offset", allowed=OFFSET)
+    if dofs is not None:
+        dofs = checks.text_sequence(dofs, "integrate_profiles", "dofs", allowed="DOF labels such as ('x5', 'y5')")
     profiles = list(profiles)
     if not profiles or not all(isinstance(p, SpeedProfile) for p in profiles):
         raise InputError("integrate_profiles: profiles: allowed: one or more SpeedProfile")
@@ -759,6 +783,8 @@ def integrate_profile(
     >>> r.q.shape, round(float(r.t[-1]), 12)
     ((641, 2), 0.2)
     """
+    if not isinstance(profile, SpeedProfile):
+        raise InputError(f"integrate_profile: profile = {profile!r:.60}: allowed: a SpeedProfile")
     unb = None
     if loading is not None:
         from .sweeps import loading_condition
@@ -827,7 +853,15 @@ def spectrogram(x: np.ndarray, fs: float, profile: SpeedProfile, window_s: float
     >>> round(float(sg.speed_rpm[0]), 6), int(sg.direction[0])      # over the samples at 0 .. 0.999 s
     (3149.85, 1)
     """
-    x = np.asarray(x, dtype=float)
+    x = checks.real_array(x, "spectrogram", "x")
+    if x.ndim != 1:
+        raise InputError(f"spectrogram: x of shape {x.shape}: allowed: one 1-D record")
+    fs = checks.finite(fs, "spectrogram", "fs", low=0, low_open=True, allowed="a sample rate > 0 Hz")
+    if not isinstance(profile, SpeedProfile):
+        raise InputError(f"spectrogram: profile = {profile!r:.60}: allowed: the SpeedProfile of the record")
+    window_s = checks.finite(window_s, "spectrogram", "window_s", low=0, low_open=True)
+    if hop_s is not None:
+        hop_s = checks.finite(hop_s, "spectrogram", "hop_s", low=0, low_open=True)
     nw = round(window_s * fs)
     hop = round((hop_s if hop_s is not None else window_s / 4) * fs)
     if nw < 8 or hop < 1 or x.ndim != 1 or x.size < nw:
@@ -936,8 +970,12 @@ def whip_speeds(spec: Spectrogram, fn1_hz: float, threshold: float, band: tuple[
     >>> round(w.onset_rpm, -2), round(w.offset_rpm, -2), round(w.hysteresis_rpm, -2)   # within a window (100)
     (4500.0, 4000.0, 500.0)
     """
-    if not (math.isfinite(fn1_hz) and fn1_hz > 0) or not (math.isfinite(threshold) and threshold > 0):
-        raise InputError(f"whip_speeds: fn1_hz = {fn1_hz!r}, threshold = {threshold!r}: allowed: both > 0")
+    if not isinstance(spec, Spectrogram):
+        raise InputError(f"whip_speeds: spec = {spec!r:.60}: allowed: a Spectrogram (runup.spectrogram)")
+    fn1_hz = checks.finite(fn1_hz, "whip_speeds", "fn1_hz", low=0, low_open=True)
+    threshold = checks.finite(threshold, "whip_speeds", "threshold", low=0, low_open=True)
+    band = checks.pair(band, "whip_speeds", "band", increasing=True, low=0)
+    sync_margin_bins = checks.finite(sync_margin_bins, "whip_speeds", "sync_margin_bins", low=0)
     f = spec.freq_hz
     fr = spec.speed_rpm / 60
     margin = sync_margin_bins * spec.resolution_hz + np.abs(spec.speed_span_rpm) / 60

@@ -47,6 +47,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
+from . import checks
 from .cache import memoize
 from .capone import _ocvirk_load, linear_coefficients, ocvirk_equilibrium, sigma_of
 from .description import JournalBearing, Point, Rotor, Section
@@ -79,24 +80,12 @@ __all__ = [
 RPM = math.pi / 30  # rad/s per rev/min
 
 
-def _oil_model(rotor: Rotor | LinearModel, model: str) -> LinearModel:
-    if isinstance(rotor, LinearModel):
-        m = rotor
-    elif isinstance(rotor, Rotor):
-        m = build_model(rotor, model, "oil")
-    else:
-        raise InputError(f"expected a Rotor or LinearModel, got {type(rotor).__name__}")
+def _oil_model(rotor: Rotor | LinearModel, model: str, where: str = "stability") -> LinearModel:
+    m = rotor if isinstance(checks.rotor(rotor, where), LinearModel) else build_model(rotor, model, "oil")
     if m.rotor.journal is None or m.journal != "oil":
         raise InputError(f"{m.rotor.name}: linearised stability needs a journal bearing with its oil film "
                          "(a [journal] table, model built with journal='oil')")
     return m
-
-
-def _speeds(speeds_rpm, where: str) -> np.ndarray:
-    s = np.atleast_1d(np.asarray(speeds_rpm, dtype=float))
-    if s.ndim != 1 or s.size == 0 or not np.all(np.isfinite(s)) or np.any(s <= 0):
-        raise InputError(f"{where}: speeds_rpm = {speeds_rpm!r}: allowed: one or more finite speeds > 0 rev/min")
-    return s
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -231,8 +220,8 @@ def bearing_coefficients(rotor: Rotor | LinearModel, speeds_rpm, model: str = "l
     >>> bool(np.allclose(bc.k_load, k_cf, rtol=0, atol=1e-9)), bool(np.allclose(bc.c_load, c_cf, rtol=0, atol=1e-9))
     (True, True)
     """
-    m = _oil_model(rotor, model)
-    speeds = _speeds(speeds_rpm, "bearing_coefficients")
+    m = _oil_model(rotor, model, "bearing_coefficients")
+    speeds = checks.speeds(speeds_rpm, "bearing_coefficients")
     j = m.rotor.journal
     cl = j.clearance
     n = speeds.size
@@ -267,7 +256,8 @@ def journal_matrices(model: LinearModel, speed_rpm: float) -> tuple[np.ndarray, 
     >>> Kb.shape, int(np.count_nonzero(Kb)), int(np.count_nonzero(Cb))
     ((20, 20), 4, 4)
     """
-    m = _oil_model(model, "lmm")
+    m = _oil_model(model, "lmm", "journal_matrices")
+    speed_rpm = checks.speed_rpm(speed_rpm, "journal_matrices")
     eq = static_equilibrium(m, speed_rpm)
     j = m.rotor.journal
     cl = j.clearance
@@ -300,7 +290,8 @@ def eigenvalues(rotor: Rotor | LinearModel, speed_rpm: float, model: str = "lmm"
     >>> lam.shape, bool(lam[0].real < 0)      # 20 DOFs; the equilibrium is stable at 3,000 rev/min
     ((40,), True)
     """
-    m = _oil_model(rotor, model)
+    m = _oil_model(rotor, model, "eigenvalues")
+    speed_rpm = checks.speed_rpm(speed_rpm, "eigenvalues")
     Kb, Cb, _ = journal_matrices(m, speed_rpm)
     lam, _ = eigen(m.M, speed_rpm * RPM * m.J + m.C + Cb, m.K + Kb)
     order = np.lexsort((-lam.imag, -lam.real))
@@ -369,7 +360,8 @@ def linear_stability(rotor: Rotor | LinearModel, speed_rpm: float, model: str = 
     >>> ls.stable, ls.least_stable_mode, round(ls.least_stable.imag / (2 * np.pi), 1)   # first forward mode
     (False, ('FW', 1), 27.5)
     """
-    m = _oil_model(rotor, model)
+    m = _oil_model(rotor, model, "linear_stability")
+    speed_rpm = checks.speed_rpm(speed_rpm, "linear_stability")
     Kb, Cb, eq = journal_matrices(m, speed_rpm)
     modes = modal(m, speed_rpm, extra_stiffness=Kb, extra_damping=Cb)
     lam, _ = eigen(m.M, speed_rpm * RPM * m.J + m.C + Cb, m.K + Kb)
@@ -430,8 +422,9 @@ def stability_map(rotor: Rotor | LinearModel, speeds_rpm, model: str = "lmm", n_
     >>> np.round(sm.log_decrements[2, :2], 2).tolist()     # the first forward mode grows at 12,000 rev/min
     [0.31, -0.11]
     """
-    m = _oil_model(rotor, model)
-    speeds = _speeds(speeds_rpm, "stability_map")
+    m = _oil_model(rotor, model, "stability_map")
+    speeds = checks.speeds(speeds_rpm, "stability_map")
+    n_modes = checks.positive_int(n_modes, "stability_map", "n_modes")
 
     def compute() -> StabilityMap:
         lam = np.full((speeds.size, n_modes), np.nan + 0j)
@@ -531,12 +524,15 @@ def threshold_speed(
     >>> round(th.speed_rpm), th.whirl, round(th.whirl_hz, 2), round(th.whirl_ratio, 3)
     (8893, 'FW', 27.25, 0.184)
     """
-    m = _oil_model(rotor, model)
-    lo, hi = (float(v) for v in speed_range_rpm)
-    if not (0 < lo < hi and math.isfinite(hi)):
+    m = _oil_model(rotor, model, "threshold_speed")
+    lo, hi = checks.pair(speed_range_rpm, "threshold_speed", "speed_range_rpm",
+                         allowed="(low, high) in rev/min, 0 < low < high, finite")
+    if not 0 < lo < hi:
         raise InputError(f"threshold_speed: speed_range_rpm = {speed_range_rpm!r}: allowed: 0 < low < high")
-    if band_hz is not None and not (0 <= band_hz[0] < band_hz[1]):
-        raise InputError(f"threshold_speed: band_hz = {band_hz!r}: allowed: None or (low, high) Hz, low < high")
+    if band_hz is not None:
+        band_hz = checks.pair(band_hz, "threshold_speed", "band_hz", increasing=True, low=0,
+                              allowed="None or (low, high) Hz, 0 <= low < high")
+    n_grid = checks.positive_int(n_grid, "threshold_speed", "n_grid", low=2)
 
     def compute() -> Threshold | None:
         def rate(s: float) -> float:
@@ -658,7 +654,10 @@ def rigid_rotor_threshold(eccentricity: float, speed_bar_max: float = 1e4) -> tu
     >>> rigid_rotor_threshold(0.8)[0]
     inf
     """
-    k, c, _ = _rigid_coefficients(float(eccentricity))
+    e = checks.finite(eccentricity, "rigid_rotor_threshold", "eccentricity", low=0, high=1, low_open=True,
+                      high_open=True)
+    speed_bar_max = checks.finite(speed_bar_max, "rigid_rotor_threshold", "speed_bar_max", low=1e-3, low_open=True)
+    k, c, _ = _rigid_coefficients(e)
     grid = np.geomspace(1e-3, speed_bar_max, 60)
     g = np.array([_rigid_growth(s, k, c) for s in grid])
     up = np.flatnonzero((g[:-1] < 0) & (g[1:] >= 0))
@@ -680,7 +679,10 @@ def rigid_rotor_chart(eccentricities: Sequence[float] | np.ndarray) -> RigidChar
     >>> np.round(ch.speed_bar, 2).tolist()
     [2.68, 2.54, 3.63, inf]
     """
-    e = np.asarray(eccentricities, dtype=float)
+    e = checks.real_array(eccentricities, "rigid_rotor_chart", "eccentricities")
+    if e.ndim != 1 or e.size == 0:
+        raise InputError(f"rigid_rotor_chart: eccentricities of shape {e.shape}: allowed: a 1-D sequence of "
+                         "eccentricity ratios in (0, 1)")
     th = np.array([rigid_rotor_threshold(v) for v in e]).reshape(-1, 2)
     w = np.array([_ocvirk_load(v) for v in e])
     return RigidChart(e, th[:, 0], th[:, 1], 1 / w, 1 / (np.pi * w))
@@ -734,10 +736,11 @@ def rigid_rotor_model(journal: JournalBearing, mass: float, gravity: float = 9.8
     >>> rr.n_dof, round(-float(rr.gravity_force()[2]), 2)
     (4, 9.81)
     """
-    if not (math.isfinite(mass) and mass > 0):
-        raise InputError(f"rigid_rotor_model: mass = {mass!r}: allowed: a mass > 0 kg")
-    if not (math.isfinite(me) and me >= 0):
-        raise InputError(f"rigid_rotor_model: me = {me!r}: allowed: >= 0 kg m")
+    if not isinstance(journal, JournalBearing):
+        raise InputError(f"rigid_rotor_model: journal = {journal!r}: allowed: a JournalBearing (rotor.journal)")
+    mass = checks.finite(mass, "rigid_rotor_model", "mass", low=0, low_open=True, allowed="a mass > 0 kg")
+    me = checks.finite(me, "rigid_rotor_model", "me", low=0, allowed=">= 0 kg m")
+    gravity = checks.finite(gravity, "rigid_rotor_model", "gravity", low=0, allowed="a finite number >= 0 m/s^2")
     import dataclasses
 
     from .description import Unbalance

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import checks
 from .capone import capone_jacobian, ocvirk_equilibrium, sigma_of
 from .description import Rotor
 from .errors import ContactError, InputError
@@ -97,12 +98,12 @@ def static_equilibrium(rotor: Rotor | LinearModel, speed_rpm: float, model: str 
     >>> 0 < eq.eccentricity < 1, 0 < eq.attitude_deg < 90
     (True, True)
     """
+    speed_rpm = checks.speed_rpm(speed_rpm, "static_equilibrium")
+    checks.rotor(rotor, "static_equilibrium")
     m = rotor if isinstance(rotor, LinearModel) else build_model(rotor, model, "oil")
     if m.rotor.journal is None or m.journal != "oil":
         raise InputError(f"{m.rotor.name}: static_equilibrium needs a journal bearing with its oil film "
                          "(a [journal] table, model built with journal='oil')")
-    if not (np.isfinite(speed_rpm) and speed_rpm > 0):
-        raise InputError(f"static_equilibrium: speed_rpm = {speed_rpm}: allowed: a speed > 0 rev/min")
     j = m.rotor.journal
     c = j.clearance
     omega = speed_rpm * np.pi / 30
@@ -161,5 +162,7 @@ def equilibrium_locus(rotor: Rotor | LinearModel, speeds_rpm, model: str = "lmm"
     >>> bool(locus[0].eccentricity > locus[1].eccentricity > locus[2].eccentricity)
     True
     """
+    speeds = checks.speeds(speeds_rpm, "equilibrium_locus")
+    checks.rotor(rotor, "equilibrium_locus")
     m = rotor if isinstance(rotor, LinearModel) else build_model(rotor, model, "oil")
-    return [static_equilibrium(m, s) for s in np.atleast_1d(speeds_rpm)]
+    return [static_equilibrium(m, s) for s in speeds]

@@ -10,6 +10,7 @@ input never returns a stale result.
 from __future__ import annotations
 
 import dataclasses
+import inspect
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -17,11 +18,12 @@ from typing import Any
 
 import numpy as np
 
+from . import checks
 from .cache import atomic_save_npz, cache_path, input_key, memoize
 from .description import Rotor
 from .errors import InputError
 from .model import build_model
-from .newmark import NewmarkScheme, _check_common, _initial_states, integrate_batch
+from .newmark import OFFSET, NewmarkScheme, _check_common, _initial_states, integrate_batch
 from .regimes import Regime, RegimeRow, classify, regime_table
 from .signal import Cascade, cascade, peak_to_peak
 
@@ -71,6 +73,7 @@ def loading_condition(rotor: Rotor, condition: int, me: float | None = None) -> 
     >>> [u.phase_deg for u in loading_condition(load_rotor("data/rig.toml"), 2).unbalances]
     [0.0, 180.0]
     """
+    checks.rotor(rotor, "loading_condition", model=False)
     if condition not in LOADING_CONDITIONS:
         raise InputError(f"loading condition {condition!r}: allowed: {sorted(LOADING_CONDITIONS)}")
     if len(rotor.unbalances) != 2:
@@ -132,23 +135,35 @@ class Sweep:
 
     def signal(self, dof: str) -> np.ndarray:
         """``(n_speeds, n_samples)`` history of one DOF (m)."""
-        if dof not in self.dofs:
+        if not isinstance(dof, str) or dof not in self.dofs:
             raise InputError(f"DOF {dof!r} was not recorded: allowed: {', '.join(self.dofs)}")
         return self.q[:, :, self.dofs.index(dof)]
 
     def time(self, i: int) -> np.ndarray:
         """Time of each sample of speed ``i`` (s)."""
+        i = checks.positive_int(i, "Sweep.time", "i", low=0)
+        if i >= len(self.speeds_rpm):
+            raise InputError(f"Sweep.time: i = {i}: allowed: a speed index 0..{len(self.speeds_rpm) - 1}")
         omega = self.speeds_rpm[i] * np.pi / 30
         return 2 * np.pi * (self.discard + np.arange(self.q.shape[1]) / self.steps_per_rev) / omega
 
     def index(self, speed_rpm: float) -> int:
         """Index of the swept speed nearest ``speed_rpm``."""
+        speed_rpm = checks.speed_rpm(speed_rpm, "Sweep.index")
         return int(np.argmin(np.abs(self.speeds_rpm - speed_rpm)))
 
     @property
     def journal_node(self) -> int:
         """Description node of the journal bearing."""
         return int(self.inputs["rotor"]["journal"]["node"])
+
+    def _check_node(self, node: Any, where: str) -> None:
+        """A node whose x and y were recorded, or None (the journal)."""
+        recorded = sorted({int(d[1:]) for d in self.dofs if d[0] in "xy" and d[1:].isdigit()})
+        if node is not None and (isinstance(node, bool) or not isinstance(node, int | np.integer)
+                                 or f"x{node}" not in self.dofs or f"y{node}" not in self.dofs):
+            raise InputError(f"{where}: node = {node!r}: allowed: None (the journal) or a node whose x and y were "
+                             f"recorded: {recorded}")
 
     def _xy(self, node: int | None) -> tuple[str, str]:
         n = self.journal_node if node is None else node
@@ -182,6 +197,12 @@ class Sweep:
         longest period tested, ``n_max``, defaults to 8, or to ``revolutions // 3`` for a shorter record (the
         classifier needs three Poincare points per class). For a stored sweep the result is memoized on disk.
         """
+        self._check_node(node, "Sweep.regimes")
+        known = [k for k, p in inspect.signature(classify).parameters.items() if p.kind is p.KEYWORD_ONLY]
+        unknown = sorted(set(kwargs) - set(known))
+        if unknown:
+            raise InputError(f"Sweep.regimes: unknown keyword {unknown[0]!r}: allowed: the keywords of "
+                             f"rotorlib.regimes.classify: {', '.join(known)}")
         kwargs.setdefault("n_max", min(8, self.revolutions // 3))
         fn1, fn2 = self.fn_ref_hz
 
@@ -203,6 +224,10 @@ class Sweep:
         row spans a speed that was not computed. Pass ``regimes`` (from :meth:`regimes`) to avoid classifying
         twice.
         """
+        self._check_node(node, "Sweep.regime_table")
+        if regimes is not None and not all(r is None or isinstance(r, Regime) for r in regimes):
+            raise InputError("Sweep.regime_table: regimes: allowed: None or the list of Sweep.regimes (Regime or None "
+                             "per speed)")
         regs = self.regimes(node, **kwargs) if regimes is None else regimes
         if len(regs) != len(self.speeds_rpm):
             raise InputError(f"regime_table: {len(regs)} regimes for {len(self.speeds_rpm)} speeds: allowed: one "
@@ -234,6 +259,8 @@ class Sweep:
         >>> s.select(2500, 4000).speeds_rpm.tolist()
         [3000.0, 4000.0]
         """
+        speed_min = checks.finite(speed_min, "Sweep.select", "speed_min", allowed="a speed in rev/min")
+        speed_max = checks.finite(speed_max, "Sweep.select", "speed_max", allowed="a speed in rev/min")
         keep = (self.speeds_rpm >= speed_min) & (self.speeds_rpm <= speed_max)
         if not keep.any():
             raise InputError(f"select: no swept speed in [{speed_min}, {speed_max}] rev/min: allowed: a range "
@@ -258,6 +285,7 @@ class Sweep:
         harmonic, and a whirl line a few bins away leaks into it by less than the window's side lobes (-31 dB),
         where an unwindowed projection would let it in through sinc side lobes (-13 dB).
         """
+        order = checks.positive_int(order, "Sweep.harmonic_amplitude", "order")
         dof = dof or self._xy(None)[1]
         x = self.signal(dof)
         n = x.shape[1]
@@ -269,6 +297,8 @@ class Sweep:
 
     def save(self, path: str | Path) -> None:
         """Write to an ``.npz`` file (atomically)."""
+        if not isinstance(path, str | Path):
+            raise InputError(f"Sweep.save: path = {path!r}: allowed: a file path (str or Path)")
         meta = {"inputs": self.inputs, "errors": {repr(k): v for k, v in self.errors.items()},
                 "dofs": list(self.dofs), "steps_per_rev": self.steps_per_rev, "revolutions": self.revolutions,
                 "discard": self.discard, "fn_ref_hz": list(self.fn_ref_hz)}
@@ -278,6 +308,8 @@ class Sweep:
     @classmethod
     def load(cls, path: str | Path) -> Sweep:
         """Read a file written by :meth:`save`."""
+        if not Path(path).is_file():
+            raise InputError(f"Sweep.load: path = {str(path)!r}: no such file: allowed: a file written by Sweep.save")
         with np.load(Path(path), allow_pickle=False) as z:
             meta = json.loads(str(z["meta"]))
             return cls(
@@ -396,13 +428,24 @@ def sweep(
     >>> s.q.shape, s.dofs
     ((2, 1024, 6), ('x5', 'y5', 'x3', 'y3', 'x4', 'y4'))
     """
-    speeds = np.atleast_1d(np.asarray(list(speeds_rpm) if isinstance(speeds_rpm, range) else speeds_rpm,
-                                      dtype=float))
+    checks.rotor(rotor, "sweep", model=False)
+    if rotor.journal is None:
+        raise InputError(f"sweep: {rotor.name} has no journal bearing: allowed: a rotor with a [journal] table "
+                         "(a sweep integrates the oil film; modal or rotorlib.response need none)")
+    # numbers only here ("3000" would convert); _check_common says what is wrong with their values
+    speeds = np.atleast_1d(checks.real_array(list(speeds_rpm) if isinstance(speeds_rpm, range) else speeds_rpm,
+                                             "sweep", "speeds_rpm"))
+    checks.choice(model, ("lmm", "fem"), "sweep", "model")
+    checks.finite(gamma, "sweep", "gamma", allowed="gamma >= 0")
+    checks.finite(contact_eccentricity, "sweep", "contact_eccentricity", allowed="0 < value <= 1")
+    initial_offset = checks.pair(initial_offset, "sweep", "initial_offset", allowed=OFFSET)
+    if dofs is not None:
+        dofs = checks.text_sequence(dofs, "sweep", "dofs", allowed="DOF labels such as ('x5', 'y5')")
     if not isinstance(revolutions, int | np.integer) or revolutions < MIN_REVOLUTIONS:
         raise InputError(f"revolutions = {revolutions!r}: allowed: a whole number >= {MIN_REVOLUTIONS} "
                          "(the spectra and Poincare sections need them)")
     # checked before any work (static equilibria, model): an empty or bad list gets its own message, with the index
-    _check_common(speeds, steps_per_rev, revolutions, discard)
+    _check_common(speeds, steps_per_rev, revolutions, discard, "sweep")
     if not 0 < contact_eccentricity <= 1:
         raise InputError(f"contact_eccentricity = {contact_eccentricity!r}: allowed: 0 < value <= 1")
     if loading is not None:

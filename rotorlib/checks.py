@@ -1,0 +1,251 @@
+"""Argument checks shared by the public functions: one line per refusal, naming the function, the argument, the
+value and what is allowed (:class:`~rotorlib.errors.InputError`).
+
+Each check returns the value in the form the code below it needs (a Python float, an int, a float array), so a
+public function starts with a few lines such as ``speed = checks.speed_rpm(speed_rpm, "modal", zero=True)``.
+Numpy scalars, 0-d arrays and Python ints are numbers like any other; strings, None, booleans, complex numbers,
+lists and dicts are not (``np.asarray("3000", dtype=float)`` would quietly accept a string, so the checks look at
+the type first).
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from .errors import InputError
+
+__all__ = ["choice", "finite", "pair", "positive_int", "real_array", "rotor", "speed_rpm", "speeds", "text_sequence"]
+
+
+def _fail(where: str, name: str, value: Any, allowed: str) -> InputError:
+    shown = repr(value)
+    if len(shown) > 80:
+        shown = shown[:77] + "..."
+    return InputError(f"{where}: {name} = {shown}: allowed: {allowed}")
+
+
+def _real(value: Any) -> float | None:
+    """The value as a Python float if it is one real number (numpy scalars and 0-d arrays too), else None."""
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, bool | np.bool_) or not isinstance(value, numbers.Real):
+        return None
+    return float(value)
+
+
+def finite(value: Any, where: str, name: str, *, low: float | None = None, high: float | None = None,
+           low_open: bool = False, high_open: bool = False, allowed: str | None = None) -> float:
+    """A finite real number within optional bounds, as a float.
+
+    Examples
+    --------
+    >>> finite(np.float32(0.5), "f", "ratio", low=0, high=1)
+    0.5
+    >>> finite("0.5", "f", "ratio")
+    Traceback (most recent call last):
+    ...
+    rotorlib.errors.InputError: f: ratio = '0.5': allowed: a finite number
+    >>> finite(0.0, "f", "ratio", low=0, low_open=True, high=1)
+    Traceback (most recent call last):
+    ...
+    rotorlib.errors.InputError: f: ratio = 0.0: allowed: a finite number > 0 and <= 1
+    """
+    v = _real(value)
+    bounds = []
+    if low is not None:
+        bounds.append(f"{'>' if low_open else '>='} {low:g}")
+    if high is not None:
+        bounds.append(f"{'<' if high_open else '<='} {high:g}")
+    what = allowed or "a finite number" + (" " + " and ".join(bounds) if bounds else "")
+    if v is None or not math.isfinite(v):
+        raise _fail(where, name, value, what)
+    if low is not None and (v < low or (low_open and v == low)):
+        raise _fail(where, name, value, what)
+    if high is not None and (v > high or (high_open and v == high)):
+        raise _fail(where, name, value, what)
+    return v
+
+
+def speed_rpm(value: Any, where: str, *, name: str = "speed_rpm", zero: bool = False) -> float:
+    """One shaft speed in rev/min: finite and > 0 (>= 0 with ``zero=True``), as a float.
+
+    Examples
+    --------
+    >>> speed_rpm(np.int64(3000), "modal")
+    3000.0
+    >>> speed_rpm([3000], "modal")
+    Traceback (most recent call last):
+    ...
+    rotorlib.errors.InputError: modal: speed_rpm = [3000]: allowed: a speed > 0 rev/min (one finite number)
+    """
+    allowed = f"a speed {'>=' if zero else '>'} 0 rev/min (one finite number)"
+    return finite(value, where, name, low=0.0, low_open=not zero, allowed=allowed)
+
+
+def real_array(value: Any, where: str, name: str) -> np.ndarray:
+    """A float array of any shape from numbers (not strings, booleans, None or ragged lists); values not checked.
+
+    Examples
+    --------
+    >>> real_array([1, 2.5], "f", "x").tolist()
+    [1.0, 2.5]
+    >>> real_array(["1", "2"], "f", "x")
+    Traceback (most recent call last):
+    ...
+    rotorlib.errors.InputError: f: x = ['1', '2']: allowed: real numbers (an array or a sequence of them)
+    """
+    allowed = "real numbers (an array or a sequence of them)"
+    if isinstance(value, str | bytes | dict | set) or value is None:
+        raise _fail(where, name, value, allowed)
+    try:
+        raw = np.asarray(value)
+    except (TypeError, ValueError):  # ragged nested lists
+        raise _fail(where, name, value, allowed) from None
+    if raw.dtype.kind not in "iuf":  # b: booleans, U/S: strings, O: objects (None, ragged), c: complex
+        raise _fail(where, name, value, allowed)
+    return raw.astype(float)
+
+
+def speeds(value: Any, where: str, *, name: str = "speeds_rpm", zero: bool = False, increasing: bool = False,
+           min_size: int = 1) -> np.ndarray:
+    """Speeds in rev/min: one number or a 1-D sequence (a ``range`` too), finite, > 0 (>= 0 with ``zero``).
+
+    Examples
+    --------
+    >>> speeds(range(1000, 3001, 1000), "sweep").tolist()
+    [1000.0, 2000.0, 3000.0]
+    >>> speeds([1000, -5], "sweep")
+    Traceback (most recent call last):
+    ...
+    rotorlib.errors.InputError: sweep: speeds_rpm[1] = -5.0: allowed: one or more finite speeds > 0 rev/min in a 1-D
+    sequence
+    """
+    need = "one or more" if min_size <= 1 else f"{min_size} or more"
+    allowed = (f"{need} finite speeds {'>=' if zero else '>'} 0 rev/min in a 1-D sequence"
+               + (", strictly increasing" if increasing else ""))
+    s = np.atleast_1d(real_array(list(value) if isinstance(value, range) else value, where, name))
+    if s.ndim != 1 or s.size < min_size:
+        raise InputError(f"{where}: {name} has shape {s.shape}: allowed: {allowed}")
+    bad = ~np.isfinite(s) | ((s < 0) if zero else (s <= 0))
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise InputError(f"{where}: {name}[{i}] = {float(s[i])!r}: allowed: {allowed}")
+    if increasing and s.size > 1 and np.any(np.diff(s) <= 0):
+        i = int(np.argmax(np.diff(s) <= 0))
+        raise InputError(f"{where}: {name}[{i + 1}] = {float(s[i + 1])!r} <= {name}[{i}] = {float(s[i])!r}: "
+                         f"allowed: {allowed}")
+    return s
+
+
+def positive_int(value: Any, where: str, name: str, *, low: int = 1) -> int:
+    """A whole number >= ``low`` (numpy integers too; not a float, a string or a boolean), as an int.
+
+    Examples
+    --------
+    >>> positive_int(np.int64(64), "integrate", "steps_per_rev", low=8)
+    64
+    >>> positive_int(64.0, "integrate", "steps_per_rev", low=8)
+    Traceback (most recent call last):
+    ...
+    rotorlib.errors.InputError: integrate: steps_per_rev = 64.0: allowed: an integer >= 8
+    """
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, bool | np.bool_) or not isinstance(value, numbers.Integral) or int(value) < low:
+        raise _fail(where, name, value, f"an integer >= {low}")
+    return int(value)
+
+
+def choice(value: Any, allowed: Sequence[Any], where: str, name: str) -> Any:
+    """``value`` if it is one of ``allowed`` (compared by type and value: ``1.0`` is not ``1``, ``True`` not ``1``).
+
+    Examples
+    --------
+    >>> choice("fem", ("lmm", "fem"), "build_model", "model")
+    'fem'
+    >>> choice("FEM", ("lmm", "fem"), "build_model", "model")
+    Traceback (most recent call last):
+    ...
+    rotorlib.errors.InputError: build_model: model = 'FEM': allowed: one of ('lmm', 'fem')
+    """
+    for a in allowed:
+        if type(value) is type(a) and value == a:
+            return value
+        if a is None and value is None:
+            return value
+    raise _fail(where, name, value, f"one of {tuple(allowed)}")
+
+
+def pair(value: Any, where: str, name: str, *, increasing: bool = False, low: float | None = None,
+         allowed: str | None = None) -> tuple[float, float]:
+    """Two finite numbers (a tuple, list or array of two), optionally ``first < second`` and both >= ``low``.
+
+    Examples
+    --------
+    >>> pair(np.array([300, 20000]), "threshold_speed", "speed_range_rpm", increasing=True, low=0)
+    (300.0, 20000.0)
+    >>> pair((1.0,), "threshold_speed", "band_hz")
+    Traceback (most recent call last):
+    ...
+    rotorlib.errors.InputError: threshold_speed: band_hz = (1.0,): allowed: two finite numbers
+    """
+    what = allowed or "two finite numbers" + (", low < high" if increasing else "") + (
+        f", both >= {low:g}" if low is not None else "")
+    if isinstance(value, str | bytes | dict | set) or value is None:
+        raise _fail(where, name, value, what)
+    try:
+        a = np.asarray(value)
+    except (TypeError, ValueError):
+        raise _fail(where, name, value, what) from None
+    if a.shape != (2,) or a.dtype.kind not in "iuf" or not np.all(np.isfinite(a)):
+        raise _fail(where, name, value, what)
+    lo, hi = float(a[0]), float(a[1])
+    if (increasing and not lo < hi) or (low is not None and min(lo, hi) < low):
+        raise _fail(where, name, value, what)
+    return lo, hi
+
+
+def text_sequence(value: Any, where: str, name: str, *, allowed: str | None = None) -> tuple[str, ...]:
+    """A sequence of strings (a list or tuple of DOF labels, say; a bare string is refused), as a tuple.
+
+    Examples
+    --------
+    >>> text_sequence(["x4", "y4"], "unbalance_response", "dofs")
+    ('x4', 'y4')
+    >>> text_sequence("x4", "unbalance_response", "dofs")
+    Traceback (most recent call last):
+    ...
+    rotorlib.errors.InputError: unbalance_response: dofs = 'x4': allowed: a list or tuple of strings
+    """
+    what = allowed or "a list or tuple of strings"
+    if isinstance(value, str) or not isinstance(value, Sequence | np.ndarray):
+        raise _fail(where, name, value, what)
+    items = tuple(value)
+    if not all(isinstance(v, str) for v in items):
+        raise _fail(where, name, value, what)
+    return items
+
+
+def rotor(value: Any, where: str, *, model: bool = True) -> Any:
+    """``value`` if it is a :class:`~rotorlib.description.Rotor` or (unless ``model=False``) a LinearModel.
+
+    Examples
+    --------
+    >>> try:
+    ...     rotor("data/rig.toml", "modal")
+    ... except InputError as err:
+    ...     print(str(err).split(" or ")[0])
+    modal: rotor = 'data/rig.toml': allowed: a Rotor (rotorlib.load_rotor)
+    """
+    from .description import Rotor
+    from .model import LinearModel
+
+    if isinstance(value, Rotor) or (model and isinstance(value, LinearModel)):
+        return value
+    raise _fail(where, "rotor", value, "a Rotor (rotorlib.load_rotor)"
+                + (" or a LinearModel (rotorlib.build_model)" if model else ""))
