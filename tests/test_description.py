@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 import pytest
 
+import rotorlib as rl
 from rotorlib import RotorFileError, load_rotor, rotor_from_dict
 from rotorlib.paths import DATA
 
@@ -391,13 +392,33 @@ def _candidates(v):
     return {"massless": ["lumped"], "lumped": ["massless"]}.get(v, [])
 
 
+def _swapped_node(data, path, new):
+    """``path`` (a node) set to ``new``, and the entry of the same table at ``new`` moved to the old node.
+
+    One entry per node is allowed, and the rig has a point at every node: moving a point means swapping two.
+    """
+    d = copy.deepcopy(data)
+    table, i, _ = path
+    old = d[table][i]["node"]
+    for j, t in enumerate(d[table]):
+        if j != i and t.get("node") == new:
+            t["node"] = old
+    d[table][i]["node"] = new
+    return d
+
+
 def _variants(name):
     """One rotor per physical leaf of the file, with that leaf changed to a value that is valid."""
     data = parsed(name)
     for path, v in _leaves(data):
+        tries = []
         for new in _candidates(v):
             d = copy.deepcopy(data)
             _set(*path, new)(d)
+            tries.append(d)
+        if path[-1] == "node" and len(path) == 3:
+            tries += [_swapped_node(data, path, new) for new in _candidates(v)]
+        for d in tries:
             try:
                 yield path, rotor_from_dict(d)
                 break
@@ -533,3 +554,114 @@ def test_with_journal_needs_a_journal():
     case1 = load_rotor("data/case1_friswell.toml")
     with pytest.raises(RotorFileError, match=r"\[journal\] is absent"):
         case1.with_journal(clearance=1e-4)
+
+
+# -------------------------------------------------------------------------------------------------
+# Issue #13, finding group 5: what loaded silently before
+# -------------------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("table, index, key", [
+    ("points", 2, "points[6].node"),        # disc 1 listed twice: f1 was 28.36 -> 23.05 Hz, summed silently
+    ("bearings", 0, "bearings[2].node"),
+    ("unbalance", 0, "unbalance[3].node"),
+])
+def test_two_entries_at_one_node_are_refused(tmp_path, table, index, key):
+    data = parsed()
+    data[table].append(dict(data[table][index]))
+    node = data[table][index]["node"]
+    msg = refusal(write(tmp_path, data))
+    assert f": {key} = {node}: allowed: one [[{table}]] entry per node ({table}[{index + 1}] is at node {node} " \
+           "already)" in msg, msg
+
+
+def test_a_clearance_of_the_journal_radius_or_more_is_refused(tmp_path):
+    data = parsed()
+    data["journal"]["clearance"] = 0.02  # 20 mm on a 25 mm journal: orbits of 20 mm were integrated before
+    msg = refusal(write(tmp_path, data))
+    assert ": journal.clearance = 0.02: allowed: a radial clearance less than the journal radius diameter / 2 = " \
+           "0.0125 m" in msg, msg
+    with pytest.raises(RotorFileError, match=r"with_journal: journal\.clearance = 0\.0125: allowed: a radial"):
+        load_rotor("data/rig.toml").with_journal(clearance=0.0125)
+
+
+def test_an_absurd_young_modulus_is_named_as_such(tmp_path):
+    data = parsed()
+    data["sections"][1]["E"] = 1e30  # refused before, but as a bad G
+    msg = refusal(write(tmp_path, data))
+    assert ": sections[2].E = 1e+30: allowed: a Young's modulus" in msg and "1e+08..1.2e+12 Pa" in msg, msg
+
+
+def test_a_byte_order_mark_is_named(tmp_path):
+    path = tmp_path / "bom.toml"
+    path.write_bytes(b"\xef\xbb\xbf" + (DATA / "rig.toml").read_bytes())
+    msg = refusal(path)
+    assert "byte order mark (BOM" in msg and "allowed: UTF-8 without BOM" in msg, msg
+
+
+def test_a_toml_error_shows_the_line(tmp_path):
+    path = tmp_path / "dup.toml"
+    path.write_text((DATA / "rig.toml").read_text().replace("clearance = 0.3e-3",
+                                                            "clearance = 0.3e-3\nclearance = 0.2e-3"))
+    msg = refusal(path)
+    assert "not valid TOML" in msg and "'clearance = 0.2e-3'" in msg, msg
+
+
+@pytest.mark.parametrize("name", sorted(p.name for p in DATA.glob("*.toml")))
+def test_shipped_files_load_without_any_warning(name):
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # any warning fails the load
+        load_rotor(DATA / name)
+    assert len(SHIPPED) == len(list(DATA.glob("*.toml")))  # and this list is the shipped list
+
+
+# (table, index, key, slipped value, the key the warning names): each a unit slip a user may make
+SLIPS = [
+    ("sections", 1, "outer_diameter", 10.0, "sections[2].outer_diameter"),  # 10 mm as m: f1 = 6.9e7 Hz before
+    ("sections", 1, "length", 182.514, "sections[2].length"),              # mm as m
+    ("sections", 1, "E", 210.0, "sections[2].E"),                          # GPa as Pa
+    ("sections", 1, "density", 7.8, "sections[2].density"),                # g/cm^3 as kg/m^3
+    ("points", 2, "mass", 591.9, "points[3].mass"),                        # g as kg
+    ("points", 2, "Jd", 247.8, "points[3].Jd"),                            # kg mm^2 as kg m^2
+    ("journal", None, "viscosity", 40.0, "journal.viscosity"),              # cP as Pa s
+    ("journal", None, "clearance", 0.3e-6, "journal.clearance"),            # um as mm
+    ("journal", None, "length", 0.1, "journal.length"),                     # L/D = 4, beyond the short bearing
+    ("unbalance", 0, "me", 118.38, "unbalance[1].me"),                      # g mm as kg m
+    ("rotor", None, "gravity", 981.0, "rotor.gravity"),                     # cm/s^2
+    ("bearings", 0, "kxx", 2e14, "bearings[1].kxx"),                       # N/um as N/m
+]
+
+
+@pytest.mark.parametrize("table, index, key, value, named", SLIPS, ids=[s[4] for s in SLIPS])
+def test_a_unit_slip_loads_with_a_plausibility_warning_naming_the_value(table, index, key, value, named):
+    from rotorlib.errors import PlausibilityWarning, RotorlibWarning
+
+    data = parsed()
+    (data[table] if index is None else data[table][index])[key] = value
+    with pytest.warns(PlausibilityWarning) as record:
+        rotor = rotor_from_dict(data, where="rig.toml")
+    msgs = [str(w.message) for w in record]
+    assert any(m.startswith(f"rig.toml: {named} = {value!r}") and "a unit slip" in m for m in msgs), msgs
+    assert all("\n" not in m for m in msgs) and issubclass(PlausibilityWarning, RotorlibWarning)
+    assert isinstance(rotor, rl.Rotor)  # a warning, not an error: the value is used as given
+
+
+def test_numpy_values_in_a_dictionary_are_accepted():
+    data = parsed()
+    for p in data["points"]:
+        p["node"] = np.int64(p["node"])  # refused before: np.int64 is no int
+    for s in data["sections"]:
+        s["length"] = np.float32(s["length"])
+    rotor = rotor_from_dict(data)
+    assert [p.node for p in rotor.points] == [1, 2, 3, 4, 5] and all(type(p.node) is int for p in rotor.points)
+    assert all(type(s.length) is float for s in rotor.sections)
+
+
+def test_an_overflowing_value_is_refused_when_the_model_is_built():
+    data = parsed()
+    data["sections"][1]["outer_diameter"] = 1e300
+    with pytest.warns(rl.errors.PlausibilityWarning, match=r"sections\[2\]\.outer_diameter = 1e\+300"):
+        rotor = rotor_from_dict(data)
+    with pytest.raises(rl.InputError, match="overflow"):
+        rl.build_model(rotor)
