@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import numbers
+import os
 from collections.abc import Sequence
 from typing import Any
 
@@ -19,7 +20,8 @@ import numpy as np
 
 from .errors import InputError
 
-__all__ = ["choice", "finite", "pair", "positive_int", "real_array", "rotor", "speed_rpm", "speeds", "text_sequence"]
+__all__ = ["choice", "finite", "fits_in_memory", "pair", "positive_int", "real_array", "rotor", "speed_rpm", "speeds",
+           "text_sequence"]
 
 
 def _fail(where: str, name: str, value: Any, allowed: str) -> InputError:
@@ -249,3 +251,31 @@ def rotor(value: Any, where: str, *, model: bool = True) -> Any:
         return value
     raise _fail(where, "rotor", value, "a Rotor (rotorlib.load_rotor)"
                 + (" or a LinearModel (rotorlib.build_model)" if model else ""))
+
+
+def _physical_memory() -> float:
+    try:
+        return float(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
+    except (AttributeError, ValueError, OSError):  # no sysconf (Windows): numpy's own MemoryError will do
+        return math.inf
+
+
+def fits_in_memory(n_floats: float, where: str, what: str) -> None:
+    """Refuse a result of ``n_floats`` float64 values larger than this machine's memory, before computing it.
+
+    Without this, ``revolutions=1e9`` reaches numpy as a bare MemoryError, or, a little smaller, swaps for hours.
+
+    Examples
+    --------
+    >>> fits_in_memory(1e3, "integrate", "revolutions = 10")
+    >>> try:
+    ...     fits_in_memory(1e20, "integrate", "revolutions = 1e18")
+    ... except InputError as err:
+    ...     print(str(err).split(": allowed")[0])
+    integrate: revolutions = 1e18 needs 8e+20 bytes for its record
+    """
+    need = 8.0 * n_floats
+    have = _physical_memory()
+    if need > have:
+        raise InputError(f"{where}: {what} needs {need:.3g} bytes for its record: allowed: a record that fits in "
+                         f"this machine's memory ({have:.3g} bytes; fewer revolutions, speeds or samples)")

@@ -555,6 +555,8 @@ def integrate(
         raise InputError(f"integrate: scheme = {scheme!r}: allowed: None or a NewmarkScheme")
     if dofs is not None:
         dofs = checks.text_sequence(dofs, "integrate", "dofs", allowed="DOF labels such as ('x5', 'y5')")
+    checks.fits_in_memory(2 * revolutions * steps_per_rev * (len(dofs) if dofs else 2), "integrate",
+                          f"revolutions = {revolutions!r} at steps_per_rev = {steps_per_rev!r}")  # q and qdot
     m = rotor if isinstance(checks.rotor(rotor, "integrate"), LinearModel) else build_model(rotor, model, "oil")
     init = _initial_states(m, np.array([float(speed_rpm)]), initial, initial_offset)
     res = integrate_batch(m, np.array([float(speed_rpm)]), revolutions, steps_per_rev, discard, dofs, scheme, init,

@@ -620,6 +620,10 @@ def integrate_profiles(
                          "allowed: one per profile (or None)")
     if not isinstance(steps_per_rev, int | np.integer) or steps_per_rev < 8:
         raise InputError(f"steps_per_rev = {steps_per_rev!r}: allowed: an integer >= 8")
+    samples = max(p.duration_s * sample_rate_hz if sample_rate_hz else p.revolutions * steps_per_rev
+                  for p in profiles)  # the kernel's output array holds the longest run for every run
+    checks.fits_in_memory(len(profiles) * samples * (len(dofs) if dofs else 2), "integrate_profiles",
+                          f"{len(profiles)} profiles of up to {samples:.3g} samples")
     if sample_rate_hz is not None and not (math.isfinite(sample_rate_hz) and sample_rate_hz > 0):
         raise InputError(f"sample_rate_hz = {sample_rate_hz!r}: allowed: a rate > 0 Hz, or None (every step)")
     if not 0 < contact_eccentricity <= 1:

@@ -446,6 +446,8 @@ def sweep(
                          "(the spectra and Poincare sections need them)")
     # checked before any work (static equilibria, model): an empty or bad list gets its own message, with the index
     _check_common(speeds, steps_per_rev, revolutions, discard, "sweep")
+    checks.fits_in_memory(len(speeds) * revolutions * steps_per_rev * (len(dofs) if dofs else 6), "sweep",
+                          f"{len(speeds)} speeds x {revolutions!r} revolutions x {steps_per_rev!r} steps")
     if not 0 < contact_eccentricity <= 1:
         raise InputError(f"contact_eccentricity = {contact_eccentricity!r}: allowed: 0 < value <= 1")
     if loading is not None:

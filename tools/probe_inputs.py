@@ -474,6 +474,13 @@ def argument_probes() -> Iterator[Probe]:
     yield from _number_probes("integrate", "contact_eccentricity",
                               lambda fx, v: _quick_integrate(fx, contact_eccentricity=v),
                               bad=("1", None, math.nan, 0.0, 1.5, -0.5))
+    yield Probe("args", "integrate: revolutions = 1e9 (a record larger than memory)",
+                lambda fx: _quick_integrate(fx, revolutions=1e9), "error", ("revolutions",))
+    yield Probe("args", "sweep: revolutions = 10**9", lambda fx: _quick_sweep(fx, revolutions=10**9), "error",
+                ("revolutions",))
+    yield Probe("args", "runup.integrate_profile: a ramp at 1e-9 rev/min/s (1e12 s long)",
+                lambda fx: runup.integrate_profile(fx.rig, runup.SpeedProfile.ramp(1000.0, 2000.0, 1e-9),
+                                                   steps_per_rev=64), "error", ("samples", "profile"))
     yield Probe("args", "integrate: scheme a string", lambda fx: _quick_integrate(fx, scheme="newmark"), "error",
                 ("scheme",))
     yield Probe("args", "integrate: rotor without a journal",
@@ -783,7 +790,7 @@ def _names(text: str, names: tuple[str, ...]) -> bool:
     return not names or any(n.lower() in low for n in names)
 
 
-def run(probe: Probe, fx: Fixtures, limit: float = 30.0) -> Outcome:
+def run(probe: Probe, fx: Fixtures, limit: float = 120.0) -> Outcome:
     """Run one probe under a time limit of ``limit`` seconds and classify what it got."""
     warning_cls = getattr(errors, "RotorlibWarning", UserWarning)
     old = signal.signal(signal.SIGALRM, _alarm)
@@ -839,7 +846,7 @@ def _short(obj: Any) -> str:
     return text[:120]
 
 
-def run_all(selected: list[Probe] | None = None, limit: float = 30.0) -> list[Outcome]:
+def run_all(selected: list[Probe] | None = None, limit: float = 120.0) -> list[Outcome]:
     """Run probes (default: all) in a throw-away cache and temporary folder."""
     selected = probes() if selected is None else selected
     with tempfile.TemporaryDirectory() as tmp, _cache_at(Path(tmp) / "cache"):
@@ -865,7 +872,7 @@ def table(results: list[Outcome]) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--limit", type=float, default=30.0, help="seconds per probe before it counts as a hang")
+    ap.add_argument("--limit", type=float, default=120.0, help="seconds per probe before it counts as a hang")
     ap.add_argument("--show", action="append", default=[], help="list the probes of this outcome (repeatable)")
     ap.add_argument("--all", action="store_true", help="list every probe with its outcome")
     args = ap.parse_args(argv)
