@@ -22,6 +22,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from . import checks
 from .errors import InputError
 from .signal import (
     NamedPeak,
@@ -105,12 +106,6 @@ class Regime:
 
 
 # ---------------------------------------------------------------------------------------- classify
-def _int_at_least(value: object, low: int, where: str, name: str) -> int:
-    if isinstance(value, bool) or not isinstance(value, int | np.integer) or int(value) < low:
-        raise InputError(f"{where}: {name} = {value!r}: allowed: an integer >= {low}")
-    return int(value)
-
-
 def poincare_period(
     points: np.ndarray, n_max: int = 8, tol: float = 2e-3, scale: float | None = None
 ) -> tuple[int | None, np.ndarray]:
@@ -145,7 +140,7 @@ def poincare_period(
     (2, [0.5, 0.0, 0.5, 0.0])
     """
     where = "poincare_period"
-    n_max = _int_at_least(n_max, 1, where, "n_max")
+    n_max = checks.positive_int(n_max, where, "n_max", low=1)
     P = np.asarray(points, dtype=float)
     if P.ndim == 1:
         P = P[:, None]
@@ -260,7 +255,7 @@ def classify(
             f"{where}: samples_per_rev = {samples_per_rev!r}: allowed: an integer >= 4"
         )
     N = int(samples_per_rev)
-    n_max = _int_at_least(n_max, 1, where, "n_max")
+    n_max = checks.positive_int(n_max, where, "n_max", low=1)
     try:
         fr = float(fr)
     except (TypeError, ValueError):
@@ -453,7 +448,7 @@ def whirl_or_whip(
         )
     if not (np.isfinite(fn1_ref) and fn1_ref > 0):
         raise InputError(f"{where}: fn1_ref = {fn1_ref!r}: allowed: a frequency > 0 Hz")
-    halfwidth = _int_at_least(halfwidth, 1, where, "halfwidth")
+    halfwidth = checks.positive_int(halfwidth, where, "halfwidth", low=1)
     fr = s / 60.0
     unstable = np.isfinite(sub)
     labels: list[str | None] = [None] * s.size

@@ -37,6 +37,7 @@ import scipy.signal as sps
 from scipy.interpolate import CubicSpline
 from scipy.ndimage import median_filter
 
+from . import checks
 from .errors import InputError
 
 __all__ = [
@@ -114,16 +115,6 @@ def _samples(x: object, where: str, name: str = "x", min_samples: int = 1) -> np
         where_idx = idx[0] if a.ndim == 1 else tuple(int(i) for i in idx)
         raise InputError(f"{where}: {name}[{where_idx}] = {a[idx]}: allowed: finite samples only")
     return a
-
-
-def _positive(value: float, where: str, name: str) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise InputError(f"{where}: {name} = {value!r}: allowed: a finite number > 0") from None
-    if not np.isfinite(v) or v <= 0:
-        raise InputError(f"{where}: {name} = {value!r}: allowed: a finite number > 0")
-    return v
 
 
 def _samples_per_rev(n: object, where: str) -> int:
@@ -239,13 +230,13 @@ def amplitude_spectrum(
     (50.0, 3.0)
     """
     where = "amplitude_spectrum"
-    fs = _positive(fs, where, "fs")
+    fs = checks.finite(fs, where, "fs", low=0, low_open=True)
     name = _window_name(window, where)
     a = _samples(x, where, min_samples=MIN_SAMPLES)
     n = a.shape[-1]
     res = fs / n
     if resolution_hz is not None:
-        want = _positive(resolution_hz, where, "resolution_hz")
+        want = checks.finite(resolution_hz, where, "resolution_hz", low=0, low_open=True)
         if res > want * (1 + 1e-12):
             raise InputError(
                 f"{where}: {n} samples at fs = {fs:.6g} Hz give a resolution of {res:.6g} Hz, "
@@ -394,8 +385,8 @@ def cascade(
     fr = sp / 60.0
     fs = N * fr
     nyq = float(fs.min() / 2)
-    df = float(fs.min() / n) if df_hz is None else _positive(df_hz, where, "df_hz")
-    fmax = nyq if f_max_hz is None else _positive(f_max_hz, where, "f_max_hz")
+    df = float(fs.min() / n) if df_hz is None else checks.finite(df_hz, where, "df_hz", low=0, low_open=True)
+    fmax = nyq if f_max_hz is None else checks.finite(f_max_hz, where, "f_max_hz", low=0, low_open=True)
     if fmax > nyq * (1 + 1e-12):
         raise InputError(
             f"{where}: f_max_hz = {fmax:.6g} Hz is above the lowest speed's Nyquist frequency "
@@ -818,8 +809,8 @@ def component_sort_key(name: str) -> tuple[int, ...]:
 
 
 def _tolerance(resolution_hz: float, tol_bins: float, where: str) -> float:
-    res = _positive(resolution_hz, where, "resolution_hz")
-    return _positive(tol_bins, where, "tol_bins") * res
+    res = checks.finite(resolution_hz, where, "resolution_hz", low=0, low_open=True)
+    return checks.finite(tol_bins, where, "tol_bins", low=0, low_open=True) * res
 
 
 def _is_synchronous(f: float, fr: float, tol: float) -> bool:
@@ -886,10 +877,10 @@ def observed_modes(
     (27.3, None)
     """
     where = "observed_modes"
-    fr = _positive(fr, where, "fr")
+    fr = checks.finite(fr, where, "fr", low=0, low_open=True)
     tol = _tolerance(resolution_hz, tol_bins, where)
-    fn1_ref = None if fn1_ref is None else _positive(fn1_ref, where, "fn1_ref")
-    fn2_ref = None if fn2_ref is None else _positive(fn2_ref, where, "fn2_ref")
+    fn1_ref = None if fn1_ref is None else checks.finite(fn1_ref, where, "fn1_ref", low=0, low_open=True)
+    fn2_ref = None if fn2_ref is None else checks.finite(fn2_ref, where, "fn2_ref", low=0, low_open=True)
     for name, band in (("fn1_band", fn1_band), ("fn2_band", fn2_band)):
         if len(band) != 2 or not 0 < band[0] < band[1]:
             raise InputError(
@@ -1001,7 +992,7 @@ def name_peaks(
     ['fr', 'fn1', 'fr-fn1', '2fr', None]
     """
     where = "name_peaks"
-    fr = _positive(fr, where, "fr")
+    fr = checks.finite(fr, where, "fr", low=0, low_open=True)
     tol = _tolerance(resolution_hz, tol_bins, where)
     if isinstance(max_order, bool) or not isinstance(max_order, int | np.integer) or max_order < 1:
         raise InputError(f"{where}: max_order = {max_order!r}: allowed: an integer >= 1")
@@ -1011,8 +1002,8 @@ def name_peaks(
         or max_harmonic < 1
     ):
         raise InputError(f"{where}: max_harmonic = {max_harmonic!r}: allowed: an integer >= 1")
-    f1 = None if fn1 is None else _positive(fn1, where, "fn1")
-    f2 = None if fn2 is None else _positive(fn2, where, "fn2")
+    f1 = None if fn1 is None else checks.finite(fn1, where, "fn1", low=0, low_open=True)
+    f2 = None if fn2 is None else checks.finite(fn2, where, "fn2", low=0, low_open=True)
     combos = _combinations(int(max_order), int(max_harmonic), f1 is not None, f2 is not None)
     coef = np.array(combos, dtype=float)
     freq = coef @ np.array([fr, f1 or 0.0, f2 or 0.0])
