@@ -224,7 +224,6 @@ class Sweep:
         row spans a speed that was not computed. Pass ``regimes`` (from :meth:`regimes`) to avoid classifying
         twice.
         """
-        self._check_node(node, "Sweep.regime_table")
         if regimes is not None and not all(r is None or isinstance(r, Regime) for r in regimes):
             raise InputError("Sweep.regime_table: regimes: allowed: None or the list of Sweep.regimes (Regime or None "
                              "per speed)")
