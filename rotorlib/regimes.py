@@ -16,7 +16,7 @@ Categories (:attr:`Regime.category`)
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
@@ -616,7 +616,7 @@ def format_regime_table(rows: Sequence[RegimeRow]) -> str:
     2730 - 3250      fn1          quasi-periodic  fr, fn1, 2fr, fr-fn1
     ranges run from the first to the last computed speed; grid step 10 rev/min
     """
-    if isinstance(rows, RegimeRow) or not isinstance(rows, Sequence):
+    if isinstance(rows, RegimeRow | str | Mapping) or not isinstance(rows, Iterable):
         raise InputError(f"format_regime_table: rows = {rows!r:.60}: allowed: a list of RegimeRow "
                          "(Sweep.regime_table)")
     rows = list(rows)

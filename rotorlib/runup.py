@@ -48,7 +48,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -599,7 +599,7 @@ def integrate_profiles(
     ([(1001, 2), (501, 2)], [None, None])
     """
     m = _model_of(rotor, model, journal)
-    if isinstance(profiles, SpeedProfile) or not isinstance(profiles, Sequence):
+    if isinstance(profiles, SpeedProfile | str) or not isinstance(profiles, Iterable):
         raise InputError(f"integrate_profiles: profiles = {profiles!r:.60}: allowed: a list of one or more "
                          "SpeedProfile (integrate_profile takes one)")
     if sample_rate_hz is not None:
