@@ -164,7 +164,8 @@ def positive_int(value: Any, where: str, name: str, *, low: int = 1) -> int:
 
 
 def choice(value: Any, allowed: Sequence[Any], where: str, name: str) -> Any:
-    """``value`` if it is one of ``allowed`` (compared by type and value: ``1.0`` is not ``1``, ``True`` not ``1``).
+    """``value`` if it is one of ``allowed`` (a string equals a string; other values must match in type too:
+    ``1.0`` is not ``1``, ``True`` is not ``1``).
 
     Examples
     --------
@@ -176,9 +177,8 @@ def choice(value: Any, allowed: Sequence[Any], where: str, name: str) -> Any:
     rotorlib.errors.InputError: build_model: model = 'FEM': allowed: one of ('lmm', 'fem')
     """
     for a in allowed:
-        if type(value) is type(a) and value == a:
-            return value
-        if a is None and value is None:
+        same_kind = isinstance(value, str) if isinstance(a, str) else type(value) is type(a)
+        if same_kind and value == a:
             return value
     raise _fail(where, name, value, f"one of {tuple(allowed)}")
 
