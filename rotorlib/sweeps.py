@@ -149,7 +149,7 @@ class Sweep:
 
     def index(self, speed_rpm: float) -> int:
         """Index of the swept speed nearest ``speed_rpm``."""
-        speed_rpm = checks.speed_rpm(speed_rpm, "Sweep.index")
+        speed_rpm = checks.speed_rpm(speed_rpm, "Sweep.index", zero=True)
         return int(np.argmin(np.abs(self.speeds_rpm - speed_rpm)))
 
     @property
