@@ -295,8 +295,9 @@ def file_probes() -> Iterator[Probe]:
                 check=lambda r: abs(f1_hz(r) - 28.6) < 0.1)
     # whole files
     rig_text = (paths.DATA / "rig.toml").read_text(encoding="utf-8")
-    yield Probe("file", "UTF-8 BOM", lambda fx: rl.load_rotor(fx.file("bom.toml", b"\xef\xbb\xbf" + rig_text.encode())),
-                "error", ("BOM", "byte order mark"))
+    marked = b"\xef\xbb\xbf" + rig_text.encode()  # the file name must not say "bom": the message has to
+    yield Probe("file", "UTF-8 BOM", lambda fx: rl.load_rotor(fx.file("marked.toml", marked)), "error",
+                ("BOM", "byte order mark"))
     yield Probe("file", "bad TOML (no '=')",
                 lambda fx: rl.load_rotor(fx.file("bad.toml", rig_text.replace("clearance = 0.3e-3",
                                                                              "clearance 0.3e-3"))),
