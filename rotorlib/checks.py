@@ -10,18 +10,19 @@ the type first).
 
 from __future__ import annotations
 
+import inspect
 import math
 import numbers
 import os
-from collections.abc import Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
 
 from .errors import InputError
 
-__all__ = ["choice", "finite", "fits_in_memory", "pair", "positive_int", "real_array", "rotor", "speed_rpm", "speeds",
-           "text_sequence"]
+__all__ = ["choice", "finite", "fits_in_memory", "keywords", "pair", "positive_int", "real_array", "rotor",
+           "speed_rpm", "speeds", "text_sequence"]
 
 
 def _fail(where: str, name: str, value: Any, allowed: str) -> InputError:
@@ -279,3 +280,24 @@ def fits_in_memory(n_floats: float, where: str, what: str) -> None:
     if need > have:
         raise InputError(f"{where}: {what} needs {need:.3g} bytes for its record: allowed: a record that fits in "
                          f"this machine's memory ({have:.3g} bytes; fewer revolutions, speeds or samples)")
+
+
+def keywords(kwargs: Mapping[str, Any], fn: Callable[..., Any], where: str, taken: Sequence[str] = ()) -> None:
+    """Refuse keyword arguments that ``fn`` (which they are passed on to) does not take, or that the caller
+    passes itself (``taken``).
+
+    Examples
+    --------
+    >>> def f(x, window="hann", *, n_max=8): ...
+    >>> keywords({"n_max": 4, "window": "boxcar"}, f, "g", taken=("x",))
+    >>> keywords({"nmax": 4}, f, "g", taken=("x",))
+    Traceback (most recent call last):
+    ...
+    rotorlib.errors.InputError: g: unknown keyword 'nmax': allowed: the keywords of f: window, n_max
+    """
+    kinds = (inspect.Parameter.POSITIONAL_OR_KEYWORD, inspect.Parameter.KEYWORD_ONLY)
+    known = [k for k, p in inspect.signature(fn).parameters.items() if p.kind in kinds and k not in taken]
+    unknown = sorted(set(kwargs) - set(known))
+    if unknown:
+        raise InputError(f"{where}: unknown keyword {unknown[0]!r}: allowed: the keywords of {fn.__name__}: "
+                         f"{', '.join(known)}")

@@ -789,6 +789,8 @@ def integrate_profile(
     """
     if not isinstance(profile, SpeedProfile):
         raise InputError(f"integrate_profile: profile = {profile!r:.60}: allowed: a SpeedProfile")
+    checks.keywords(kwargs, integrate_profiles, "integrate_profile",
+                    taken=("rotor", "profiles", "unbalanced", "model", "journal"))
     unb = None
     if loading is not None:
         from .sweeps import loading_condition

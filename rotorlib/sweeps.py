@@ -10,7 +10,6 @@ input never returns a stale result.
 from __future__ import annotations
 
 import dataclasses
-import inspect
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -174,6 +173,7 @@ class Sweep:
 
         Default DOF: the journal's y (the paper's Figs. 7, 8, 15). Failed speeds are left out.
         """
+        checks.keywords(kwargs, cascade, "Sweep.cascade", taken=("signals", "speeds_rpm", "samples_per_rev"))
         dof = dof or self._xy(None)[1]
         ok = self.ok
         return cascade(self.signal(dof)[ok], self.speeds_rpm[ok], self.steps_per_rev, **kwargs)
@@ -198,11 +198,8 @@ class Sweep:
         classifier needs three Poincare points per class). For a stored sweep the result is memoized on disk.
         """
         self._check_node(node, "Sweep.regimes")
-        known = [k for k, p in inspect.signature(classify).parameters.items() if p.kind is p.KEYWORD_ONLY]
-        unknown = sorted(set(kwargs) - set(known))
-        if unknown:
-            raise InputError(f"Sweep.regimes: unknown keyword {unknown[0]!r}: allowed: the keywords of "
-                             f"rotorlib.regimes.classify: {', '.join(known)}")
+        checks.keywords(kwargs, classify, "Sweep.regimes", taken=("x", "y", "samples_per_rev", "fr", "fn1_ref",
+                                                                  "fn2_ref"))
         kwargs.setdefault("n_max", min(8, self.revolutions // 3))
         fn1, fn2 = self.fn_ref_hz
 

@@ -1,6 +1,6 @@
 """Bad arguments get a one-line InputError, valid numpy values are accepted (issue #13, finding group 5).
 
-``test_probe_harness_*`` run the whole probe list of ``tools/probe_inputs.py`` (768 probes: every key of a rotor
+``test_probe_harness_*`` run the whole probe list of ``tools/probe_inputs.py`` (771 probes: every key of a rotor
 file broken in every way, bad arguments to every public function, valid numpy forms, faults; under a minute on this
 machine, integrations kept to 2-16 revolutions of 64 steps at one or two speeds) and assert no raw traceback, no
 silent wrong result and no hang. The tests after them pin the findings one by one, with the message they give.

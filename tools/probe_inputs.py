@@ -529,6 +529,8 @@ def argument_probes() -> Iterator[Probe]:
         ("regimes(node=99)", lambda s: s.regimes(node=99), ("node",)),
         ("regimes(node='x')", lambda s: s.regimes(node="x"), ("node",)),
         ("regimes(bogus=1)", lambda s: s.regimes(bogus=1), ("bogus",)),
+        ("cascade(bogus=1)", lambda s: s.cascade(bogus=1), ("bogus",)),
+        ("regimes(n_max='a')", lambda s: s.regimes(n_max="a"), ("n_max",)),
         ("regime_table(node=99)", lambda s: s.regime_table(node=99), ("node",)),
         ("regime_table(regimes=[1])", lambda s: s.regime_table(regimes=[1]), ("regimes",)),
         ("select('a', 5000)", lambda s: s.select("a", 5000), ("speed_min",)),
@@ -674,6 +676,8 @@ def argument_probes() -> Iterator[Probe]:
         yield Probe("args", f"runup.integrate_profiles: {what}", call, "error", names)
     yield Probe("args", "runup.integrate_profile: loading 3",
                 lambda fx: runup.integrate_profile(fx.rig, prof, loading=3, steps_per_rev=64), "error", ("loading",))
+    yield Probe("args", "runup.integrate_profile: an unknown keyword",
+                lambda fx: runup.integrate_profile(fx.rig, prof, step_per_rev=64), "error", ("step_per_rev",))
     yield Probe("args", "runup.integrate_profile: profile None",
                 lambda fx: runup.integrate_profile(fx.rig, None, steps_per_rev=64), "error", ("profile",))
     yield Probe("valid", "runup.integrate_profile: np.int64 steps",
