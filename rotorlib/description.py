@@ -537,8 +537,7 @@ def load_rotor(path: str | Path) -> Rotor:
     if not p.exists():
         raise RotorFileError(f"{path}: no such file: allowed: a path to a rotor TOML file")
     try:
-        raw = p.read_bytes()
-        text = raw.decode("utf-8")
+        text = p.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:  # a directory, no permission, not UTF-8 (TOML is)
         raise RotorFileError(
             f"{p.name}: cannot be read ({exc}): allowed: a readable UTF-8 TOML file"
