@@ -69,7 +69,7 @@ from .cache import atomic_save_npz, atomic_write_bytes, input_key
 from .description import Rotor, rotor_from_plain
 from .errors import InputError, RotorlibError
 from .landmarks import involving, landmarks
-from .newmark import NewmarkScheme
+from .newmark import CONTACT_ECCENTRICITY, NewmarkScheme
 from .regimes import CATEGORIES, KINDS, Regime, RegimeRow
 from .signal import component_sort_key
 from .sweeps import MIN_REVOLUTIONS, SOLVER_VERSION, Sweep, require_two_disc_rotor, sweep
@@ -327,7 +327,7 @@ class Study:
         steps_per_rev: int = 128,
         model: str = "lmm",
         gamma: float = 0.0,
-        contact_eccentricity: float = 1.0,
+        contact_eccentricity: float = CONTACT_ECCENTRICITY,
         chunk_speeds: int | None = None,
         folder: str | Path | None = None,
     ):

@@ -32,13 +32,24 @@ from .description import Rotor
 from .errors import ContactError, DivergenceError, InputError
 from .model import LinearModel, build_model
 
-__all__ = ["BatchResult", "NewmarkScheme", "TimeResult", "integrate", "integrate_batch"]
+__all__ = ["CONTACT_ECCENTRICITY", "BatchResult", "NewmarkScheme", "TimeResult", "integrate", "integrate_batch"]
 
 STATUS_OK, STATUS_CONTACT, STATUS_NEWTON, STATUS_NONFINITE = 0, 1, 2, 3
 # Newton stops when its step on the journal position is below this (units of c); convergence is quadratic, so the
 # error left after that step is of order its square: at round-off level.
 NEWTON_TOL = 1e-10
 NEWTON_MAXITER = 50
+# The default contact limit of every integration (newmark, sweeps, runup, atlas, explorer, convergence): the journal
+# touches the wall when its film is thinner than 1 % of the clearance, 3 um on the rig (c = 300 um). The film model
+# itself never lets the journal reach e/c = 1, so without a limit a run goes on at films of a micrometre or less
+# (issue #13: 0.1 kg m at 6,000 rev/min ran to e/c = 0.997, a 0.9 um film, far below any surface roughness).
+# Measured maxima of e/c over whole runs (200 discarded + 100 recorded revolutions, 128 steps per revolution, from
+# the static equilibrium; 600-16,000 rev/min every 50, and every 5 around the peaks): rig loading condition 1
+# 0.9506 at 1,695 rev/min (the first critical speed), loading condition 2 0.9390 at 6,290 rev/min; FEM 0.9496
+# (LC1, 1,550) and 0.9399 (LC2, 5,800); Case 2 0.694 (1,400 rev/min). The largest, 0.951, is a 14.8 um film on the
+# rig: the limit leaves it a margin of 4 % of c (five times the limit's film), while a film of 1 um (e/c = 0.9967)
+# is contact. MEASURED_EXTRA_PLACEHOLDER
+CONTACT_ECCENTRICITY = 0.99
 
 
 @dataclass(frozen=True)
@@ -118,15 +129,38 @@ def _journal_newton(zl0, zl1, q00, q01, q10, q11, h0, h1, a1, z0, z1):
     return z0, z1, fx, fy, NEWTON_MAXITER, STATUS_NEWTON
 
 
+@numba.njit(cache=True)
+def _contact_flag(flag, e2, e_contact, e_wall):
+    """The status of a journal step whose Newton iteration ended with ``flag`` at ``e2 = (e/c)^2``.
+
+    A converged step at or past the contact limit is contact; so is a Newton failure with its iterate at or past
+    ``e_wall`` (:func:`_wall_limit`): that close to the wall the film force grows as ``(1 - (e/c)^2)^-2`` (Eq. (8))
+    and its stiffness faster still; a shorter step may converge, but only to a film thinner than the limit (1 kg m
+    at 6,000 rev/min on the rig: Newton fails at e/c 0.998 with 128 steps per revolution, 512 steps converge at
+    0.9986, a 0.4 um film), so the failure says that the journal reached the wall.
+    """
+    if flag == STATUS_OK and e2 >= e_contact * e_contact:
+        return STATUS_CONTACT
+    if flag == STATUS_NEWTON and e2 >= e_wall * e_wall:
+        return STATUS_CONTACT
+    return flag
+
+
+def _wall_limit(contact_eccentricity: float) -> float:
+    """The e/c past which a Newton failure counts as contact: the contact limit, or the default if it is higher."""
+    return min(float(contact_eccentricity), CONTACT_ECCENTRICITY)
+
+
 @numba.njit(cache=True, parallel=True, fastmath={"reassoc", "contract"})
 def _kernel(P, wc, ws, wg, Q, state0, g_init, dtau, coef, n_steps, n_skip, rec_idx, has_journal, jx, jy,
-            e_contact, out_u, out_v, status, fail_step, fail_value, newton_total):
+            e_contact, e_wall, out_u, out_v, status, fail_step, fail_value, newton_total):
     """Integrate every speed s of the batch from state0[s] = [u, u', u''] at tau = 0 (dimensionless).
 
     ``P[s] = [P_u, P_v, P_a]`` (module docstring); coef = (a0, ..., a5) of Eqs. (17)-(18). Steps n_skip ..
     n_steps are recorded (u and u' at rec_idx), so that sample 0 falls on a revolution boundary; u' only if
-    ``out_v`` has room for it (an ``out_v`` with 0 samples records none). The outputs need no filling beforehand:
-    the rows a failed speed did not reach are set to NaN here (so the first touch of a large output is parallel).
+    ``out_v`` has room for it (an ``out_v`` with 0 samples records none). Contact stops a speed as
+    :func:`_contact_flag` says. The outputs need no filling beforehand: the rows a failed speed did not reach are
+    set to NaN here (so the first touch of a large output is parallel).
     """
     n_speeds = P.shape[0]
     n = P.shape[1]
@@ -189,8 +223,7 @@ def _kernel(P, wc, ws, wg, Q, state0, g_init, dtau, coef, n_steps, n_skip, rec_i
                     un[jx], un[jy], Q[s, jx, 0], Q[s, jx, 1], Q[s, jy, 0], Q[s, jy, 1], h0, h1, a1, z0, z1
                 )
                 total += it
-                if flag == STATUS_OK and z0 * z0 + z1 * z1 >= e_contact * e_contact:
-                    flag = STATUS_CONTACT
+                flag = _contact_flag(flag, z0 * z0 + z1 * z1, e_contact, e_wall)
                 if flag != STATUS_OK:
                     status[s] = flag
                     fail_step[s] = k
@@ -242,11 +275,18 @@ class BatchResult:
         ``(n_speeds, n_samples, n_dofs)`` displacements (m) and velocities (m/s); NaN after a failure. ``qdot`` is
         None when velocities were not asked for.
     status : ndarray of int
-        0 ok, 1 contact with the bearing wall, 2 Newton did not converge, 3 non-finite state.
+        0 ok, 1 contact with the bearing wall (including a Newton failure next to it), 2 Newton did not converge
+        away from the wall, 3 non-finite state.
     fail_time_s, fail_value : ndarray
         When a failed speed failed and the eccentricity ratio then (NaN where fine).
     newton_mean : ndarray
         Mean Newton iterations per step.
+    contact_eccentricity : float
+        The contact limit the run used.
+    clearance_m : float or None
+        The journal's radial clearance (None without an oil-film journal).
+    node : int or None
+        The journal's node.
     """
 
     speeds_rpm: np.ndarray
@@ -258,6 +298,9 @@ class BatchResult:
     fail_time_s: np.ndarray
     fail_value: np.ndarray
     newton_mean: np.ndarray
+    contact_eccentricity: float = CONTACT_ECCENTRICITY
+    clearance_m: float | None = None
+    node: int | None = None
 
     def error(self, i: int) -> Exception | None:
         """The exception speed ``i`` would have raised alone (None if it ran to the end)."""
@@ -265,7 +308,8 @@ class BatchResult:
         if st == STATUS_OK:
             return None
         if st == STATUS_CONTACT:
-            return ContactError(self.fail_value[i], spd, self.fail_time_s[i])
+            return contact_error(float(self.fail_value[i]), spd, float(self.fail_time_s[i]),
+                                 self.contact_eccentricity, self.clearance_m, self.node)
         if st == STATUS_NEWTON:
             detail = (f"Newton iteration on the journal did not converge in {NEWTON_MAXITER} iterations at "
                       f"eccentricity ratio {self.fail_value[i]:.4g} (the film is too steep there for this step: "
@@ -273,6 +317,18 @@ class BatchResult:
         else:
             detail = "the state became non-finite"
         return DivergenceError(spd, self.fail_time_s[i], detail)
+
+
+def contact_error(e: float, speed_rpm: float, time_s: float, contact_eccentricity: float, clearance_m: float | None,
+                  node: int | None) -> ContactError:
+    """The :class:`ContactError` of a run stopped with status contact at eccentricity ratio ``e``.
+
+    A converged step stops at ``e >= contact_eccentricity``; a contact below that limit can only be a Newton
+    failure next to the wall (:func:`_contact_flag`), reported against the limit it passed.
+    """
+    newton = e < contact_eccentricity
+    limit = _wall_limit(contact_eccentricity) if newton else contact_eccentricity
+    return ContactError(e, speed_rpm, time_s, clearance_m=clearance_m, node=node, limit=limit, newton=newton)
 
 
 def _coefficients(scheme: NewmarkScheme, dtau: float) -> np.ndarray:
@@ -305,7 +361,7 @@ def integrate_batch(
     dofs: tuple[str, ...] | None = None,
     scheme: NewmarkScheme | None = None,
     initial: np.ndarray | None = None,
-    contact_eccentricity: float = 1.0,
+    contact_eccentricity: float = CONTACT_ECCENTRICITY,
     velocities: bool = True,
     out: np.ndarray | None = None,
 ) -> BatchResult:
@@ -330,8 +386,9 @@ def integrate_batch(
         ``(n_speeds, 2, n_dof)`` displacement (m) and velocity (m/s) at t = 0; default: at rest at the origin. Use
         :func:`rotorlib.statics.static_equilibrium` states (our start; the paper states none).
     contact_eccentricity
-        Eccentricity ratio counted as contact with the wall (default 1: the film itself never lets the journal
-        reach it; a smaller value, e.g. 0.95, flags a minimum film thickness of 5 % of the clearance).
+        Eccentricity ratio counted as contact with the wall: default :data:`CONTACT_ECCENTRICITY` = 0.99, a
+        minimum film of 1 % of the clearance (3 um on the rig); 0.95 asks for 5 %, 1 lets the film run to
+        the wall (a Newton failure past 0.99 is contact still). A speed that reaches it stops with status 1.
     velocities
         Record the velocities too (``qdot``); False saves their memory and time (``qdot`` is then None).
     out
@@ -398,9 +455,10 @@ def integrate_batch(
         from .capone import capone_force  # vectorised form of the same kernel
 
         e0 = np.hypot(u0[:, jx], u0[:, jy])
-        if np.any(e0 >= 1):
+        if np.any(e0 >= 1):  # the film force is not defined there (a start past the limit stops at step 1)
             i = int(np.argmax(e0 >= 1))
-            raise ContactError(e0[i], speeds[i], 0.0)
+            raise ContactError(e0[i], speeds[i], 0.0, clearance_m=c, node=rotor.journal.node,
+                               limit=contact_eccentricity)
         fx, fy = capone_force(u0[:, jx], u0[:, jy], v0[:, jx], v0[:, jy])
         g_init = np.stack([fx, fy], axis=1)
         fb = np.zeros((n_s, n))
@@ -424,8 +482,8 @@ def integrate_batch(
     fail_value = np.full(n_s, np.nan)
     newton_total = np.zeros(n_s, dtype=np.int64)
     _kernel(np.ascontiguousarray(P), wc, ws, wg, np.ascontiguousarray(Q), state0, g_init, dtau, coef,
-            n_skip + n_rec - 1, n_skip, rec_idx, has_journal, jx, jy, float(contact_eccentricity), out_u, out_v,
-            status, fail_step, fail_value, newton_total)
+            n_skip + n_rec - 1, n_skip, rec_idx, has_journal, jx, jy, float(contact_eccentricity),
+            _wall_limit(contact_eccentricity), out_u, out_v, status, fail_step, fail_value, newton_total)
     tau = (n_skip + np.arange(n_rec)) * dtau
     fail_time = np.where(status != STATUS_OK, fail_step * dtau / omega, np.nan)
     steps_done = np.where(status == STATUS_OK, n_skip + n_rec - 1, np.maximum(fail_step, 1))
@@ -444,6 +502,9 @@ def integrate_batch(
         fail_time_s=fail_time,
         fail_value=fail_value,
         newton_mean=newton_total / steps_done,
+        contact_eccentricity=float(contact_eccentricity),
+        clearance_m=c if has_journal else None,
+        node=rotor.journal.node if has_journal else None,
     )
 
 
@@ -498,7 +559,7 @@ def integrate(
     scheme: NewmarkScheme | None = None,
     initial: str | np.ndarray = "static",
     initial_offset: tuple[float, float] = (0.0, 0.0),
-    contact_eccentricity: float = 1.0,
+    contact_eccentricity: float = CONTACT_ECCENTRICITY,
 ) -> TimeResult:
     """Integrate the rotor at one constant speed with the nonlinear oil film (Newmark, Eqs. (14)-(23)).
 
@@ -525,14 +586,16 @@ def integrate(
         Added to the journal's initial x and y, in units of the clearance (a perturbation to trigger whirl in a
         rotor without unbalance).
     contact_eccentricity
-        Eccentricity ratio reported as contact with the bearing wall (default 1).
+        Eccentricity ratio reported as contact with the bearing wall (default :data:`CONTACT_ECCENTRICITY` = 0.99,
+        a minimum film of 1 % of c: 3 um on the rig).
 
     Raises
     ------
     ContactError
-        The journal reached the bearing wall (speed, time and eccentricity in the message).
+        The journal reached the contact limit, or the Newton iteration failed next to the wall (speed, time, film
+        thickness, e/c and bearing node in the message and the attributes).
     DivergenceError
-        The Newton iteration failed or the state became non-finite.
+        The Newton iteration failed away from the wall, or the state became non-finite.
 
     Examples
     --------

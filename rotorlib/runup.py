@@ -62,14 +62,18 @@ from .description import Rotor
 from .errors import ContactError, DivergenceError, InputError
 from .model import LinearModel, build_model
 from .newmark import (
+    CONTACT_ECCENTRICITY,
     NEWTON_MAXITER,
     STATUS_CONTACT,
     STATUS_NEWTON,
     STATUS_NONFINITE,
     STATUS_OK,
     NewmarkScheme,
+    _contact_flag,
     _default_dofs,
     _journal_newton,
+    _wall_limit,
+    contact_error,
 )
 from .signal import amplitude_spectrum, mask_runs
 
@@ -278,8 +282,8 @@ def _time_at_angle(theta, seg_t, seg_w, seg_th, n_seg, j):
 
 @numba.njit(cache=True, parallel=True)
 def _kernel(M, C, J, K, fg, Fc, Fs, seg_t, seg_w, seg_th, n_seg, n_steps, dtheta, beta, delta, sig_w, has_journal,
-            jx, jy, e_contact, state0, g_init, rec_idx, out_dt, every_step, out_q, n_out, status, fail_t, fail_value,
-            newton_total):
+            jx, jy, e_contact, e_wall, state0, g_init, rec_idx, out_dt, every_step, out_q, n_out, status, fail_t,
+            fail_value, newton_total):
     """Integrate run r from state0[r] = [u, u', u''] (units of c, per second) along its speed profile."""
     n_runs = Fc.shape[0]
     n = M.shape[0]
@@ -367,8 +371,7 @@ def _kernel(M, C, J, K, fg, Fc, Fs, seg_t, seg_w, seg_th, n_seg, n_steps, dtheta
                 z0, z1, g0, g1, it, flag = _journal_newton(x[jx], x[jy], q0[jx], q1[jx], q0[jy], q1[jy], hh0, hh1,
                                                            a1 / w1, z0, z1)
                 total += it
-                if flag == STATUS_OK and z0 * z0 + z1 * z1 >= e_contact * e_contact:
-                    flag = STATUS_CONTACT
+                flag = _contact_flag(flag, z0 * z0 + z1 * z1, e_contact, e_wall)
                 if flag != STATUS_OK:
                     status[r] = flag
                     fail_t[r] = t1
@@ -462,7 +465,10 @@ class RunResult:
 
     def exception(self) -> Exception | None:
         """The exception a failed run stands for (None if it ran to the end)."""
-        return _exception(self.status, self.profile, self.fail_time_s, self.fail_value)
+        journal = self.inputs.get("rotor", {}).get("journal") or {}  # the clearance and node, for a contact
+        return _exception(self.status, self.profile, self.fail_time_s, self.fail_value,
+                          self.inputs.get("contact_eccentricity", CONTACT_ECCENTRICITY), journal.get("clearance"),
+                          journal.get("node"))
 
     @property
     def speed_rpm(self) -> np.ndarray:
@@ -538,7 +544,7 @@ def integrate_profiles(
     scheme: NewmarkScheme | None = None,
     initial: str | np.ndarray = "static",
     initial_offset: tuple[float, float] = (0.0, 0.0),
-    contact_eccentricity: float = 1.0,
+    contact_eccentricity: float = CONTACT_ECCENTRICITY,
     cache: bool = False,
 ) -> list[RunResult]:
     """Integrate several speed profiles at once (one compiled call, parallel over runs).
@@ -567,7 +573,8 @@ def integrate_profiles(
     initial_offset
         Added to the journal's initial position, in units of c.
     contact_eccentricity
-        Eccentricity ratio counted as contact with the wall.
+        Eccentricity ratio counted as contact with the wall (default
+        :data:`rotorlib.newmark.CONTACT_ECCENTRICITY`; a Newton failure next to the wall is contact too).
     cache
         Reuse and store each run under ``rotorlib.paths.CACHE / "runup"`` (keyed by every input).
 
@@ -680,7 +687,8 @@ def _run(m, models, profiles, N, fs, dofs, rec_idx, scheme, initial, offset, e_c
         if has_journal:
             e0 = math.hypot(u0[jx], u0[jy])
             if e0 >= 1:
-                raise ContactError(e0, p.speeds_rpm[0], 0.0)
+                raise ContactError(e0, p.speeds_rpm[0], 0.0, clearance_m=c, node=m.rotor.journal.node,
+                                   limit=e_contact)
             fx, fy = capone_force(u0[jx], u0[jy], v0[jx] / w0, v0[jy] / w0)
             g_init[r] = fx, fy
             f = f.copy()
@@ -696,7 +704,7 @@ def _run(m, models, profiles, N, fs, dofs, rec_idx, scheme, initial, offset, e_c
     newton_total = np.zeros(n_runs, dtype=np.int64)
     _kernel(np.ascontiguousarray(m.M), np.ascontiguousarray(m.C), np.ascontiguousarray(m.J),
             np.ascontiguousarray(m.K), fg, Fc, Fs, seg_t, seg_w, seg_th, n_seg, n_steps, dtheta, scheme.alpha,
-            scheme.delta, sig_w, has_journal, jx, jy, e_contact, state0, g_init, rec_idx,
+            scheme.delta, sig_w, has_journal, jx, jy, e_contact, _wall_limit(e_contact), state0, g_init, rec_idx,
             1.0 / fs if fs is not None else 0.0, fs is None, out_q, n_out, status, fail_t, fail_value, newton_total)
     out = []
     for r, p in enumerate(profiles):
@@ -707,7 +715,8 @@ def _run(m, models, profiles, N, fs, dofs, rec_idx, scheme, initial, offset, e_c
         else:
             t = np.arange(k) / fs
         steps = max(int(n_steps[r]) if status[r] == STATUS_OK else 1, 1)
-        exc = _exception(int(status[r]), p, float(fail_t[r]), float(fail_value[r]))
+        exc = _exception(int(status[r]), p, float(fail_t[r]), float(fail_value[r]), e_contact,
+                         c if has_journal else None, m.rotor.journal.node if has_journal else None)
         newton = float(newton_total[r] / steps) if has_journal else float("nan")
         out.append(RunResult(p, tuple(dofs), t, out_q[r, :k] * c, fs, N, newton, None if exc is None else str(exc),
                              int(status[r]), float(fail_t[r]), float(fail_value[r])))
@@ -724,12 +733,13 @@ def _times_at_angles(p: SpeedProfile, theta: np.ndarray) -> np.ndarray:
     return T[j] + 2 * d / (w[j] + np.sqrt(np.maximum(w[j] ** 2 + 2 * a * d, 0.0)))
 
 
-def _exception(status: int, p: SpeedProfile, t: float, value: float) -> Exception | None:
+def _exception(status: int, p: SpeedProfile, t: float, value: float, e_contact: float, clearance_m: float | None,
+               node: int | None) -> Exception | None:
     if status == STATUS_OK:
         return None
     spd = float(p.speed_rpm(t))
     if status == STATUS_CONTACT:
-        return ContactError(value, spd, t)
+        return contact_error(value, spd, t, e_contact, clearance_m, node)
     if status == STATUS_NEWTON:
         return DivergenceError(spd, t, f"Newton iteration on the journal did not converge in {NEWTON_MAXITER} "
                                        f"iterations at eccentricity ratio {value:.4g}")

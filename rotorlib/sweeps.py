@@ -21,7 +21,7 @@ from .cache import atomic_save_npz, cache_path, input_key, memoize
 from .description import Rotor
 from .errors import InputError
 from .model import build_model
-from .newmark import NewmarkScheme, _check_common, _initial_states, integrate_batch
+from .newmark import CONTACT_ECCENTRICITY, NewmarkScheme, _check_common, _initial_states, integrate_batch
 from .regimes import Regime, RegimeRow, classify, regime_table
 from .signal import Cascade, cascade, peak_to_peak
 
@@ -348,7 +348,7 @@ def sweep(
     dofs: tuple[str, ...] | None = None,
     gamma: float = 0.0,
     initial_offset: tuple[float, float] = (0.0, 0.0),
-    contact_eccentricity: float = 1.0,
+    contact_eccentricity: float = CONTACT_ECCENTRICITY,
     cache: bool = True,
     progress: bool | None = None,
 ) -> Sweep:
@@ -375,8 +375,9 @@ def sweep(
     initial_offset
         Journal offset from the static equilibrium at t = 0, in units of c (to trigger whirl without unbalance).
     contact_eccentricity
-        Eccentricity ratio counted as contact with the bearing wall (default 1; e.g. 0.95 flags a minimum film of
-        5 % of c). A speed that reaches it stops there and is reported in ``errors``.
+        Eccentricity ratio counted as contact with the bearing wall (default
+        :data:`rotorlib.newmark.CONTACT_ECCENTRICITY`, a minimum film of 1 % of c; e.g. 0.95 asks for 5 %). A speed
+        that reaches it, or whose Newton iteration fails next to the wall, stops there and is reported in ``errors``.
     cache
         Reuse and store results under ``rotorlib.paths.CACHE / "sweeps"``.
     progress

@@ -4,7 +4,9 @@
 * undamped, gyroscopic, free: the trapezoidal rule conserves the energy exactly (a defining property);
 * step halving: second order for gamma = 0 (the paper's), first order for gamma > 0;
 * nonlinear rig: the journal trajectory equals scipy's DOP853 on the same equations;
-* failures: contact and divergence stop a run with the speed, the time and the value.
+* failures: contact and divergence stop a run with the speed, the time and the value; the default contact limit
+  (a film of 1 % of c) stops the runs issue #13 found running on at a 0.9 um film, and a Newton failure next to
+  the wall is contact, not divergence.
 """
 
 from __future__ import annotations
@@ -14,7 +16,18 @@ import pytest
 
 import rotorlib as rl
 from rotorlib.errors import ContactError, DivergenceError, InputError
-from rotorlib.newmark import BatchResult, NewmarkScheme, integrate, integrate_batch
+from rotorlib.newmark import (
+    CONTACT_ECCENTRICITY,
+    STATUS_CONTACT,
+    STATUS_NEWTON,
+    STATUS_NONFINITE,
+    STATUS_OK,
+    BatchResult,
+    NewmarkScheme,
+    _contact_flag,
+    integrate,
+    integrate_batch,
+)
 from rotorlib.reference import integrate_ivp
 
 C = 0.3e-3  # rig clearance (m)
@@ -128,8 +141,82 @@ def test_contact_stops_the_run_with_speed_time_and_value(rig):
         integrate(heavy, 1750.0, revolutions=50, steps_per_rev=128, contact_eccentricity=0.95)
     err = info.value
     assert err.speed_rpm == 1750.0 and 0 < err.time_s < 50 * 60 / 1750 and err.eccentricity >= 0.95
+    assert err.limit == 0.95 and not err.newton
     text = str(err)
-    assert "1750 rev/min" in text and "t = " in text and "eccentricity ratio" in text
+    assert "1750 rev/min" in text and "t = " in text and "e/c = " in text and "contact limit 15 um (e/c = 0.95)" in text
+
+
+def _assert_contact_reported(err: ContactError, speed: float) -> None:
+    """Every field of a contact from a time integration of the rig, and all of them in the one-line message."""
+    assert err.speed_rpm == speed and err.time_s > 0 and err.node == 5
+    # the film is (1 - e/c) c, to round-off; it is at or below the default's 1 % of c (3 um)
+    assert err.film_m == pytest.approx((1 - err.eccentricity) * C, rel=1e-12)
+    assert err.film_m <= (1 - CONTACT_ECCENTRICITY) * C * (1 + 1e-12)
+    text = str(err)
+    assert "\n" not in text
+    for part in (f"at {speed:g} rev/min", f"t = {err.time_s:.6g} s", f"{err.film_m * 1e6:.3g} um",
+                 f"e/c = {err.eccentricity:.6g}", "bearing at node 5", f"{(1 - err.limit) * C * 1e6:.3g} um"):
+        assert part in text
+
+
+def test_default_limit_reports_the_contact_of_issue_13(rig):
+    # issue #13, finding 4: 0.1 kg m at 6,000 rev/min ran on with the wall as the only limit (e/c 0.997, a 0.9 um
+    # film). With the default limit it stops in the first revolution as contact
+    heavy = rig.with_unbalance(0.1, 0.0)
+    with pytest.raises(ContactError) as info:
+        integrate(heavy, 6000.0, revolutions=2)
+    err = info.value
+    _assert_contact_reported(err, 6000.0)
+    assert err.limit == CONTACT_ECCENTRICITY and err.eccentricity >= CONTACT_ECCENTRICITY and not err.newton
+    assert err.time_s < 2 * 60 / 6000
+    # the finding as reported: with the wall as the only limit the same run goes on below the default film
+    loose = integrate(heavy, 6000.0, revolutions=2, contact_eccentricity=1.0)
+    e = np.hypot(loose.q[:, 0], loose.q[:, 1]) / C
+    assert CONTACT_ECCENTRICITY < e.max() < 1
+
+
+def test_newton_failure_next_to_the_wall_is_contact_not_divergence(rig):
+    # issue #13: a larger unbalance (1 kg m) fails in Newton's iteration at e/c 0.998 within the first
+    # revolution; that used to be a DivergenceError saying more steps may help. With the default limit a converged
+    # step reaches the limit first; with the wall as the only limit the Newton failure itself is reported as contact
+    heavier = rig.with_unbalance(1.0, 0.0)
+    with pytest.raises(ContactError) as info:
+        integrate(heavier, 6000.0, revolutions=2)
+    _assert_contact_reported(info.value, 6000.0)
+    with pytest.raises(ContactError) as info:
+        integrate(heavier, 6000.0, revolutions=2, contact_eccentricity=1.0)
+    err = info.value
+    assert not isinstance(err, DivergenceError)
+    assert err.newton and err.limit == CONTACT_ECCENTRICITY and err.eccentricity >= CONTACT_ECCENTRICITY
+    _assert_contact_reported(err, 6000.0)
+    assert "Newton iteration" in str(err) and "more steps" not in str(err)
+    # four times shorter steps converge, and what they resolve is the journal at e/c 0.9986 (a 0.4 um film): contact
+    # either way, which is why the failure is reported as contact rather than as a step too long
+    fine = integrate(heavier, 6000.0, revolutions=2, steps_per_rev=512, contact_eccentricity=1.0)
+    assert np.hypot(fine.q[:, 0], fine.q[:, 1]).max() / C > 0.998
+
+
+@pytest.mark.parametrize(
+    "flag, e, e_contact, e_wall, expected",
+    [
+        (STATUS_OK, 0.95, 0.99, 0.99, STATUS_OK),
+        (STATUS_OK, 0.99, 0.99, 0.99, STATUS_CONTACT),  # at the limit is contact
+        (STATUS_OK, 0.995, 1.0, 0.99, STATUS_OK),  # a converged step obeys the user's limit alone
+        (STATUS_NEWTON, 0.995, 1.0, 0.99, STATUS_CONTACT),  # a Newton failure next to the wall: contact
+        (STATUS_NEWTON, 0.98, 1.0, 0.99, STATUS_NEWTON),  # away from it: divergence, as before
+        (STATUS_NEWTON, 0.5, 0.99, 0.99, STATUS_NEWTON),
+        (STATUS_NONFINITE, 0.995, 0.99, 0.99, STATUS_NONFINITE),
+    ],
+)
+def test_contact_rule_of_the_kernels(flag, e, e_contact, e_wall, expected):
+    assert _contact_flag(flag, e * e, e_contact, e_wall) == expected
+
+
+def test_default_contact_limit_is_one_percent_of_the_clearance():
+    # 0.99: a 3 um film on the rig (c = 300 um); a film of about 1 um (e/c 0.9967) is contact
+    assert CONTACT_ECCENTRICITY == 0.99
+    assert (1 - CONTACT_ECCENTRICITY) * C == pytest.approx(3e-6, rel=1e-9)
+    assert 1 - 1e-6 / C > CONTACT_ECCENTRICITY
 
 
 def test_batch_reports_failure_per_speed(rig):
@@ -150,6 +237,8 @@ def test_divergence_error_names_speed_and_time():
     err = res.error(0)
     assert isinstance(err, DivergenceError)
     assert "3000 rev/min" in str(err) and "t = 0.125 s" in str(err) and "did not converge" in str(err)
+    # away from the wall (e/c 0.5 here) the hint about the step stays: there it is the remedy
+    assert "more steps per revolution may help" in str(err)
 
 
 def test_batch_equals_single_speed_runs(rig):
