@@ -39,16 +39,21 @@ STATUS_OK, STATUS_CONTACT, STATUS_NEWTON, STATUS_NONFINITE = 0, 1, 2, 3
 # error left after that step is of order its square: at round-off level.
 NEWTON_TOL = 1e-10
 NEWTON_MAXITER = 50
-# The default contact limit of every integration (newmark, sweeps, runup, atlas, explorer, convergence): the journal
-# touches the wall when its film is thinner than 1 % of the clearance, 3 um on the rig (c = 300 um). The film model
-# itself never lets the journal reach e/c = 1, so without a limit a run goes on at films of a micrometre or less
-# (issue #13: 0.1 kg m at 6,000 rev/min ran to e/c = 0.997, a 0.9 um film, far below any surface roughness).
-# Measured maxima of e/c over whole runs (200 discarded + 100 recorded revolutions, 128 steps per revolution, from
-# the static equilibrium; 600-16,000 rev/min every 50, and every 5 around the peaks): rig loading condition 1
-# 0.9506 at 1,695 rev/min (the first critical speed), loading condition 2 0.9390 at 6,290 rev/min; FEM 0.9496
-# (LC1, 1,550) and 0.9399 (LC2, 5,800); Case 2 0.694 (1,400 rev/min). The largest, 0.951, is a 14.8 um film on the
-# rig: the limit leaves it a margin of 4 % of c (five times the limit's film), while a film of 1 um (e/c = 0.9967)
-# is contact. MEASURED_EXTRA_PLACEHOLDER
+# The default contact limit of every integration (newmark, sweeps, runup, atlas, and the explorer and convergence
+# studies through them): the journal touches the wall when its film is thinner than 1 % of the clearance, 3 um on
+# the rig (c = 300 um). The film model never lets the journal reach e/c = 1 by itself, so with the wall as the only
+# limit a run went on at films of a micrometre or less (issue #13: 0.1 kg m at 6,000 rev/min, e/c 0.997, 0.9 um).
+# Measured maxima of e/c over whole runs (the transient too) from the static equilibrium, 200 discarded + 100
+# recorded revolutions at 128 steps per revolution, 600-16,000 rev/min every 50 and every 5-10 around the peaks:
+#   rig, loading condition 1: 0.9506 at 1,695 rev/min (the first critical speed); condition 2: 0.9390 at 6,290;
+#   FEM: 0.9508 at 1,540 (condition 1), 0.9400 at 5,780 (condition 2);
+#   Case 2 (data/case2_muszynska.toml, 600-12,000): 0.694 at 1,400; without unbalance, kicked by 0.01 c: 0.593.
+# The notebooks' other runs stay below that too: 2,000 discarded revolutions 0.9504; 32-1,024 steps per revolution
+# 0.9504; the run-ups of notebook 10 (600-16,000-600 rev/min at 50 and 200 rev/min/s, every step) 0.9502; the
+# rigid-rotor and unbalance-free whip runs of notebook 09 0.70 and 0.94; the atlas of notebook 11 at up to three
+# times the unbalance 0.970 (phase 0, 1,700 rev/min). The paper's largest, 0.951, is a 14.8 um film on the rig: the
+# limit leaves it a margin of 0.039 c (its film five times the limit's), the atlas's 0.970 one of 0.020 c (9 um),
+# while a film of 1 um (e/c = 0.9967) is contact.
 CONTACT_ECCENTRICITY = 0.99
 
 

@@ -148,18 +148,26 @@ def test_refused_values_come_back_as_the_library_message(rig, change, match):
         assert c.sweep is None and match in c.error
 
 
-def test_divergence_comes_back_as_the_library_message(rig):
-    # a 250-fold unbalance drives the journal to the wall at 1250 rev/min (as in test_plots)
-    s = replace(ExplorerSettings.default(rig, 1250.0), me=(3e-2, 3e-2))
+def test_contact_comes_back_as_the_library_message(rig):
+    # 42 times the paper's unbalance on both discs: at the first critical speed the journal reaches the default
+    # contact limit (a 3 um film) in the transient, at 1,000 and 6,000 rev/min it does not (as in test_sweeps).
+    # The state carries the library's one-line message (issue #13: speed, time, film, e/c, bearing), no exception
+    s = replace(ExplorerSettings.default(rig, 1750.0), me=(5e-3, 5e-3))
     kw = {"revolutions": 24, "discard": 50, "steps_per_rev": 64}
     st = compute_state(rig, s, **kw)
     assert not st.ok and st.run is None
-    assert st.error.startswith("integration diverged at 1250 rev/min") or st.error.startswith("journal touches")
+    assert st.error.startswith("journal touches the bearing wall at 1750 rev/min, t = ")
+    assert "um (e/c = " in st.error and "bearing at node 5" in st.error
     one_line(st.error)
-    c = compute_cascade(rig, s, [1000, 1250, 1500], cache=False, **kw)
+    assert st.regime_line() == f"not computed: {st.error}"
+    f = ExplorerFigure()
+    f.show_state(st)  # drawn as the message in the figure, not raised
+    assert any("journal touches the bearing wall" in t.get_text().replace("\n", " ")
+               for ax in f.axes.values() for t in ax.texts)
+    c = compute_cascade(rig, s, [1000, 1750, 6000], cache=False, **kw)
     assert c.error is None and c.sweep.ok.tolist() == [True, False, True]
-    assert c.sweep.errors[1250.0] == st.error  # the same message the sweep keeps for that speed
-    everywhere = compute_cascade(rig, s, [1250], cache=False, **kw)
+    assert c.sweep.errors[1750.0] == st.error  # the same message the sweep keeps for that speed
+    everywhere = compute_cascade(rig, s, [1750], cache=False, **kw)
     assert everywhere.sweep is not None and everywhere.error.startswith("every speed of the cascade failed")
 
 
@@ -271,11 +279,12 @@ def test_explorer_shows_a_failed_speed_as_its_message(rig):
     pytest.importorskip("ipywidgets")
     from rotorlib.explorer import Explorer
 
-    heavy = rig.with_unbalance((3e-2, 3e-2), (0.0, 0.0))  # the journal cannot survive 1250 rev/min
-    e = Explorer(heavy, 1250.0, cascade_speeds=[1000, 1250, 1500], cache=False, revolutions=24, discard=50,
+    # 42 times the paper's unbalance: contact at the first critical speed only (test_contact_comes_back_as_...)
+    heavy = rig.with_unbalance((5e-3, 5e-3), (0.0, 0.0))
+    e = Explorer(heavy, 1750.0, cascade_speeds=[1000, 1750, 6000], cache=False, revolutions=24, discard=50,
                  steps_per_rev=64)
     assert not e.state.ok
-    assert "color:#b30000" in e.text.value and "integration diverged at 1250 rev/min" in e.text.value
+    assert "color:#b30000" in e.text.value and "journal touches the bearing wall at 1750 rev/min" in e.text.value
     assert "Update failed" not in e.status.value and "1 of its speeds failed" in e.status.value
-    e.sliders["speed"].value = 1500
+    e.sliders["speed"].value = 6000
     assert e.state.ok and "Update failed" not in e.status.value

@@ -55,9 +55,10 @@ def lc2(rig):
 
 @pytest.fixture(scope="module")
 def failed(rig):
-    """A real failure: 3e-2 kg m on each disc drives the journal to the wall at 3000 rev/min."""
+    """A real failure: 3e-2 kg m on each disc drives the journal to the wall at 3000 rev/min (with the wall as the
+    only limit: the default limit, a 3 um film, stops the other two speeds too)."""
     s = sweep(rig.with_unbalance((3e-2, 3e-2), (0.0, 0.0)), [1500, 3000, 6000], revolutions=24, discard=50,
-              steps_per_rev=N, cache=False)
+              steps_per_rev=N, contact_eccentricity=1.0, cache=False)
     assert s.ok.tolist() == [True, False, True], s.errors  # the fixture is what the tests assume
     return s
 
@@ -476,7 +477,7 @@ def test_regime_bands_of_a_sweep_do_not_bridge_a_failed_speed(rig):
     # 1250 rev/min fails between two synchronous speeds: Sweep.regime_table() gives it a row of its own and the
     # chart of the sweep itself keeps the failed cell blank
     s = sweep(rig.with_unbalance((3e-2, 3e-2), (0.0, 0.0)), [1000, 1250, 1500], revolutions=24, discard=50,
-              steps_per_rev=N, cache=False)
+              steps_per_rev=N, contact_eccentricity=1.0, cache=False)  # the wall as the only limit (see failed)
     assert s.ok.tolist() == [True, False, True], s.errors
     assert [(r.speed_from, r.speed_to, r.category) for r in s.regime_table()] == [
         (1000.0, 1000.0, "synchronous"), (1250.0, 1250.0, "failed"), (1500.0, 1500.0, "synchronous")]

@@ -4,7 +4,9 @@
 * the unbalance's Euler force: a free rotor's momentum with the unbalance mass is conserved while it spins up;
 * a slow run-up of the linear rotor passes the critical speed with the frequency-domain steady-state peak;
 * the speed profile's shaft angle is the integral of its speed, and the steps are uniform in that angle;
-* spectrogram and whip detection on signals with known content, then the rig's whip hysteresis.
+* spectrogram and whip detection on signals with known content, then the rig's whip hysteresis;
+* contact: a run-up that takes the journal to the default limit stops there with speed, time and film, and a
+  Newton failure next to the wall is contact.
 """
 
 from __future__ import annotations
@@ -15,8 +17,8 @@ from scipy.integrate import quad
 from scipy.optimize import minimize_scalar
 
 import rotorlib as rl
-from rotorlib.errors import InputError
-from rotorlib.newmark import integrate
+from rotorlib.errors import ContactError, DivergenceError, InputError
+from rotorlib.newmark import CONTACT_ECCENTRICITY, integrate
 from rotorlib.runup import SpeedProfile, integrate_profile, integrate_profiles, spectrogram, whip_speeds
 from rotorlib.stability import threshold_speed
 from rotorlib.sweeps import loading_condition
@@ -238,3 +240,44 @@ def test_rig_whip_hysteresis_on_run_up_and_run_down(rig):
     assert 3000 < w.offset_rpm < 4000 < th
     assert w.hysteresis_rpm > 5000
     assert w.intervals_up[-1][0] == pytest.approx(w.onset_rpm) and w.intervals_down[0][1] == pytest.approx(w.offset_rpm)
+
+
+# -------------------------------------------------------------------------------------------- contact
+
+
+def test_run_up_through_the_critical_speed_stops_at_the_default_contact_limit(rig):
+    # 100 times the paper's unbalance, 1,000 -> 2,500 rev/min at 500 rev/min/s: the journal reaches the default
+    # limit (a 3 um film) on the way up to the first critical speed; with the wall as the only limit the same run
+    # goes through, its film thinner than the limit (e/c 0.994 near 1,830 rev/min)
+    p = SpeedProfile.ramp(1000.0, 2500.0, 500.0)
+    heavy = rig.with_unbalance(100 * rig.unbalances[0].me, 0.0)
+    run = integrate_profiles(heavy, [p], sample_rate_hz=None)[0]
+    assert run.status == 1 and run.error is not None
+    err = run.exception()
+    assert isinstance(err, ContactError) and str(err) == run.error
+    assert err.limit == CONTACT_ECCENTRICITY and err.eccentricity >= CONTACT_ECCENTRICITY and not err.newton
+    assert 0 < err.time_s < p.duration_s and err.speed_rpm == pytest.approx(float(p.speed_rpm(err.time_s)), rel=1e-12)
+    assert 1000.0 < err.speed_rpm < 1800.0 and err.node == 5
+    assert err.film_m == pytest.approx((1 - err.eccentricity) * C, rel=1e-12)
+    for part in (f"at {err.speed_rpm:.6g} rev/min", f"t = {err.time_s:.6g} s", f"{err.film_m * 1e6:.3g} um",
+                 f"e/c = {err.eccentricity:.6g}", "bearing at node 5"):
+        assert part in run.error
+    # the samples up to the contact are kept (every step recorded: the last one is the step before it)
+    assert run.t[-1] < err.time_s and np.all(np.isfinite(run.q))
+    with pytest.raises(ContactError):
+        integrate_profile(heavy, p, sample_rate_hz=None)
+    loose = integrate_profiles(heavy, [p], sample_rate_hz=None, contact_eccentricity=1.0)[0]
+    assert loose.error is None
+    assert CONTACT_ECCENTRICITY < np.hypot(loose.q[:, 0], loose.q[:, 1]).max() / C < 1
+
+
+def test_run_up_newton_failure_next_to_the_wall_is_contact(rig):
+    # 250 times the paper's unbalance, wall as the only limit: Newton's iteration fails at e/c 0.996 near
+    # 1,750 rev/min; reported as contact (it used to be a DivergenceError), against the default limit it passed
+    p = SpeedProfile.ramp(1000.0, 2500.0, 500.0)
+    heavy = rig.with_unbalance(250 * rig.unbalances[0].me, 0.0)
+    run = integrate_profiles(heavy, [p], sample_rate_hz=None, contact_eccentricity=1.0)[0]
+    err = run.exception()
+    assert isinstance(err, ContactError) and not isinstance(err, DivergenceError) and run.status == 1
+    assert err.newton and err.limit == CONTACT_ECCENTRICITY and CONTACT_ECCENTRICITY <= err.eccentricity < 1
+    assert "Newton iteration" in run.error and "more steps" not in run.error

@@ -5,7 +5,8 @@
 * file: a save/load round trip keeps every field; a write that crashes midway leaves nothing behind;
 * batching: speeds integrated together equal one-at-a-time runs of the solver core, whatever the chunking;
 * refusals: bad speeds, too few revolutions, a DOF that does not exist, a bad contact limit: one-line InputErrors;
-* failures: a speed whose journal reaches the wall is reported with speed and time, the others keep their results.
+* failures: a speed whose journal reaches the wall is reported with speed and time, the others keep their results;
+  the default contact limit stops such a speed and never the paper's rig at the notebooks' settings.
 
 Sweeps here are tiny (2-5 speeds, 16 recorded revolutions, 2-4 discarded, 64 steps per revolution): the properties
 tested do not depend on the length of the run, and the file stays fast. The cache folder is a temporary one:
@@ -27,8 +28,8 @@ import rotorlib.sweeps as sw
 from rotorlib import paths
 from rotorlib.cache import cache_path, input_key
 from rotorlib.errors import InputError
-from rotorlib.newmark import integrate
-from rotorlib.sweeps import MIN_REVOLUTIONS, Sweep, sweep
+from rotorlib.newmark import CONTACT_ECCENTRICITY, integrate
+from rotorlib.sweeps import MIN_REVOLUTIONS, Sweep, loading_condition, sweep
 
 C = 0.3e-3  # rig clearance (m)
 TINY = {"revolutions": 16, "discard": 2, "steps_per_rev": 64}
@@ -327,13 +328,42 @@ def test_contact_at_one_speed_keeps_the_other_speeds(rig):
 
 
 def test_contact_limit_is_part_of_the_result_and_the_key(rig, cache_dir):
-    # the same rotor with the default limit (the film itself, eccentricity 1) runs through at 1750 rev/min
+    # the same rotor with the default limit (a film of 1 % of c; it reaches 98 %) runs through at 1750 rev/min
     heavy = rig.with_unbalance(HEAVY_ME, 0.0)
     loose = sweep(heavy, [1500.0, 1750.0, 6000.0], **TINY)
     strict = _failing_sweep(rig, cache=True)
     assert loose.ok.all() and not strict.from_cache and strict.status[1] == 1
     assert len(_files(cache_dir)) == 2
     assert _failing_sweep(rig, cache=True).from_cache
+
+
+def test_default_limit_stops_one_speed_and_keeps_the_others(rig):
+    # 42 times the paper's unbalance: at the first critical speed the journal reaches the default limit (a 3 um
+    # film) in the transient; at 1,000 and 6,000 rev/min it stays below it (e/c 0.976 and 0.983 in the record)
+    s = sweep(rig.with_unbalance(5e-3, 0.0), [1000.0, 1750.0, 6000.0], cache=False, **TINY)
+    assert s.status.tolist() == [0, 1, 0] and list(s.errors) == [1750.0]
+    text = s.errors[1750.0]
+    assert text.startswith("journal touches the bearing wall at 1750 rev/min, t = ") and "bearing at node 5" in text
+    assert f"contact limit {(1 - CONTACT_ECCENTRICITY) * C * 1e6:.3g} um (e/c = {CONTACT_ECCENTRICITY:g})" in text
+    assert np.all(np.isfinite(s.q[[0, 2]]))
+    # the other speeds are exactly what they are with the wall as the only limit
+    loose = sweep(rig.with_unbalance(5e-3, 0.0), [1000.0, 6000.0], cache=False, contact_eccentricity=1.0, **TINY)
+    assert np.array_equal(s.q[[0, 2]], loose.q)
+
+
+@pytest.mark.parametrize("loading, speed, e_max", [(1, 1695.0, 0.95059), (2, 6290.0, 0.93903)])
+def test_default_limit_never_trips_on_the_rig_at_the_notebooks_settings(rig, loading, speed, e_max):
+    # the speeds where the rig's journal comes closest to the wall in the notebooks' sweeps (200 discarded + 100
+    # recorded revolutions at 128 steps, 600-16,000 rev/min, measured every 5 rev/min around the peaks; the comment
+    # at rotorlib.newmark.CONTACT_ECCENTRICITY): the default sweep runs through...
+    s = sweep(rig, [speed], loading=loading, cache=False)
+    assert s.ok.all() and not s.errors
+    # ...and its largest e/c over the whole run (the transient too) is the measured one, 0.04 of c below the limit.
+    # 1e-4: a transient peak of a settled, non-chaotic run; round-off moves it by far less
+    whole = integrate(loading_condition(rig, loading), speed, revolutions=300)
+    e = np.hypot(whole["x5"], whole["y5"]) / C
+    assert e.max() == pytest.approx(e_max, abs=1e-4)
+    assert CONTACT_ECCENTRICITY - e.max() > 0.039
 
 
 def test_a_failed_speed_keeps_its_samples_up_to_the_failure(rig):
