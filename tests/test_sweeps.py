@@ -93,7 +93,7 @@ def _variants(rig):
         ("model fem", rig, BASE_SPEEDS, {"model": "fem"}),
         ("gamma", rig, BASE_SPEEDS, {"gamma": 0.1}),
         ("initial offset", rig, BASE_SPEEDS, {"initial_offset": (0.1, 0.0)}),
-        ("contact eccentricity", rig, BASE_SPEEDS, {"contact_eccentricity": 0.99}),
+        ("contact eccentricity", rig, BASE_SPEEDS, {"contact_eccentricity": 0.97}),  # not the default
     ]
 
 
