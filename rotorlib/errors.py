@@ -41,7 +41,7 @@ class ContactError(RotorlibError):
         The eccentricity ratio counted as contact (1: the wall itself).
     newton : bool
         True when the Newton iteration on the film force failed with its iterate past ``limit`` (then the
-        default limit, :func:`rotorlib.newmark.contact_error`), rather than a converged step reaching it.
+        default limit, ``rotorlib.newmark._contact_error``), rather than a converged step reaching it.
 
     Examples
     --------

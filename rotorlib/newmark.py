@@ -313,7 +313,7 @@ class BatchResult:
         if st == STATUS_OK:
             return None
         if st == STATUS_CONTACT:
-            return contact_error(float(self.fail_value[i]), spd, float(self.fail_time_s[i]),
+            return _contact_error(float(self.fail_value[i]), spd, float(self.fail_time_s[i]),
                                  self.contact_eccentricity, self.clearance_m, self.node)
         if st == STATUS_NEWTON:
             detail = (f"Newton iteration on the journal did not converge in {NEWTON_MAXITER} iterations at "
@@ -324,8 +324,8 @@ class BatchResult:
         return DivergenceError(spd, self.fail_time_s[i], detail)
 
 
-def contact_error(e: float, speed_rpm: float, time_s: float, contact_eccentricity: float, clearance_m: float | None,
-                  node: int | None) -> ContactError:
+def _contact_error(e: float, speed_rpm: float, time_s: float, contact_eccentricity: float,
+                   clearance_m: float | None, node: int | None) -> ContactError:
     """The :class:`ContactError` of a run stopped with status contact at eccentricity ratio ``e``.
 
     A converged step stops at ``e >= contact_eccentricity``; a contact below that limit can only be a Newton

@@ -69,11 +69,11 @@ from .newmark import (
     STATUS_NONFINITE,
     STATUS_OK,
     NewmarkScheme,
+    _contact_error,
     _contact_flag,
     _default_dofs,
     _journal_newton,
     _wall_limit,
-    contact_error,
 )
 from .signal import amplitude_spectrum, mask_runs
 
@@ -739,7 +739,7 @@ def _exception(status: int, p: SpeedProfile, t: float, value: float, e_contact: 
         return None
     spd = float(p.speed_rpm(t))
     if status == STATUS_CONTACT:
-        return contact_error(value, spd, t, e_contact, clearance_m, node)
+        return _contact_error(value, spd, t, e_contact, clearance_m, node)
     if status == STATUS_NEWTON:
         return DivergenceError(spd, t, f"Newton iteration on the journal did not converge in {NEWTON_MAXITER} "
                                        f"iterations at eccentricity ratio {value:.4g}")
