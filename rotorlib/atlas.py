@@ -80,7 +80,7 @@ from .cache import (
 from .description import Rotor, rotor_from_plain
 from .errors import InputError, RotorlibError
 from .landmarks import involving, landmarks
-from .newmark import NewmarkScheme
+from .newmark import CONTACT_ECCENTRICITY, NewmarkScheme
 from .regimes import CATEGORIES, KINDS, Regime, RegimeRow
 from .signal import component_sort_key
 from .sweeps import MIN_REVOLUTIONS, Sweep, require_two_disc_rotor, sweep
@@ -322,7 +322,7 @@ class Study:
         steps_per_rev: int = 128,
         model: str = "lmm",
         gamma: float = 0.0,
-        contact_eccentricity: float = 1.0,
+        contact_eccentricity: float = CONTACT_ECCENTRICITY,
         chunk_speeds: int | None = None,
         folder: str | Path | None = None,
         cache: bool = True,
