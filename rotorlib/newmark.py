@@ -153,8 +153,14 @@ def _contact_flag(flag, e2, e_contact, e_wall):
 
 
 def _wall_limit(contact_eccentricity: float) -> float:
-    """The e/c past which a Newton failure counts as contact: the contact limit, or the default if it is higher."""
-    return min(float(contact_eccentricity), CONTACT_ECCENTRICITY)
+    """The e/c past which a Newton failure counts as contact: a film under twice the contact film (0.98 by default).
+
+    The contact film is that of the limit, or of the default if the limit is higher. Twice it, because a failed
+    iterate lags the journal: at 64 steps per revolution 1 kg m at 6,000 rev/min on the rig fails at e/c 0.9885, at
+    128 steps at 0.998 (a 0.6 um film); the paper's runs never come above 0.951, so no genuine divergence of theirs
+    is taken for contact.
+    """
+    return 1.0 - 2.0 * (1.0 - min(float(contact_eccentricity), CONTACT_ECCENTRICITY))
 
 
 @numba.njit(cache=True, parallel=True, fastmath={"reassoc", "contract"})
@@ -399,7 +405,7 @@ def integrate_batch(
     contact_eccentricity
         Eccentricity ratio counted as contact with the wall: default :data:`CONTACT_ECCENTRICITY` = 0.99, a
         minimum film of 1 % of the clearance (3 um on the rig); 0.95 asks for 5 %, 1 lets the film run to
-        the wall (a Newton failure past 0.99 is contact still). A speed that reaches it stops with status 1.
+        the wall (a Newton failure past 0.98 is contact still). A speed that reaches it stops with status 1.
     velocities
         Record the velocities too (``qdot``); False saves their memory and time (``qdot`` is then None).
     out

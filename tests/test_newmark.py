@@ -25,6 +25,7 @@ from rotorlib.newmark import (
     BatchResult,
     NewmarkScheme,
     _contact_flag,
+    _wall_limit,
     integrate,
     integrate_batch,
 )
@@ -187,7 +188,7 @@ def test_newton_failure_next_to_the_wall_is_contact_not_divergence(rig):
         integrate(heavier, 6000.0, revolutions=2, contact_eccentricity=1.0)
     err = info.value
     assert not isinstance(err, DivergenceError)
-    assert err.newton and err.limit == CONTACT_ECCENTRICITY and err.eccentricity >= CONTACT_ECCENTRICITY
+    assert err.newton and err.limit == _wall_limit(1.0) and err.eccentricity >= CONTACT_ECCENTRICITY
     _assert_contact_reported(err, 6000.0)
     assert "Newton iteration" in str(err) and "more steps" not in str(err)
     # four times shorter steps converge, and what they resolve is the journal at e/c 0.9986 (a 0.4 um film): contact
@@ -203,7 +204,8 @@ def test_newton_failure_next_to_the_wall_is_contact_not_divergence(rig):
         (STATUS_OK, 0.99, 0.99, 0.99, STATUS_CONTACT),  # at the limit is contact
         (STATUS_OK, 0.995, 1.0, 0.99, STATUS_OK),  # a converged step obeys the user's limit alone
         (STATUS_NEWTON, 0.995, 1.0, 0.99, STATUS_CONTACT),  # a Newton failure next to the wall: contact
-        (STATUS_NEWTON, 0.98, 1.0, 0.99, STATUS_NEWTON),  # away from it: divergence, as before
+        (STATUS_NEWTON, 0.975, 1.0, 0.98, STATUS_NEWTON),  # away from it: divergence, as before
+        (STATUS_NEWTON, 0.985, 1.0, 0.98, STATUS_CONTACT),  # within twice the contact film: contact
         (STATUS_NEWTON, 0.5, 0.99, 0.99, STATUS_NEWTON),
         (STATUS_NONFINITE, 0.995, 0.99, 0.99, STATUS_NONFINITE),
     ],
@@ -217,6 +219,10 @@ def test_default_contact_limit_is_one_percent_of_the_clearance():
     assert CONTACT_ECCENTRICITY == 0.99
     assert (1 - CONTACT_ECCENTRICITY) * C == pytest.approx(3e-6, rel=1e-9)
     assert 1 - 1e-6 / C > CONTACT_ECCENTRICITY
+    # a Newton failure counts as contact under twice that film: 0.98, whatever a higher user limit (1 = the wall)
+    assert _wall_limit(CONTACT_ECCENTRICITY) == pytest.approx(0.98, abs=1e-12)
+    assert _wall_limit(1.0) == pytest.approx(0.98, abs=1e-12)
+    assert _wall_limit(0.9) == pytest.approx(0.8, abs=1e-12)
 
 
 def test_batch_reports_failure_per_speed(rig):

@@ -18,7 +18,7 @@ from scipy.optimize import minimize_scalar
 
 import rotorlib as rl
 from rotorlib.errors import ContactError, DivergenceError, InputError
-from rotorlib.newmark import CONTACT_ECCENTRICITY, integrate
+from rotorlib.newmark import CONTACT_ECCENTRICITY, _wall_limit, integrate
 from rotorlib.runup import SpeedProfile, integrate_profile, integrate_profiles, spectrogram, whip_speeds
 from rotorlib.stability import threshold_speed
 from rotorlib.sweeps import loading_condition
@@ -279,5 +279,5 @@ def test_run_up_newton_failure_next_to_the_wall_is_contact(rig):
     run = integrate_profiles(heavy, [p], sample_rate_hz=None, contact_eccentricity=1.0)[0]
     err = run.exception()
     assert isinstance(err, ContactError) and not isinstance(err, DivergenceError) and run.status == 1
-    assert err.newton and err.limit == CONTACT_ECCENTRICITY and CONTACT_ECCENTRICITY <= err.eccentricity < 1
+    assert err.newton and err.limit == _wall_limit(1.0) and CONTACT_ECCENTRICITY <= err.eccentricity < 1
     assert "Newton iteration" in run.error and "more steps" not in run.error
