@@ -30,6 +30,7 @@ import numpy as np
 from scipy.optimize import least_squares, minimize
 
 from .description import Rotor
+from .errors import RotorlibError
 from .modal import eigen
 from .model import build_model, undamped_frequencies
 
@@ -118,13 +119,27 @@ def calibrate_rig(rotor: Rotor, targets_hz: tuple[float, float] = RIG_TARGET_HZ)
         le *= (f1 / targets_hz[0]) ** (2 / 3)
     prior = np.log(counts * le)
 
-    def deviation(logl: np.ndarray) -> float:
+    def change(logl: np.ndarray) -> np.ndarray:
         d = logl - prior
-        d = d - d.mean()  # an overall scale is free; only the change of proportions counts
-        return float(d @ d)
+        return d - d.mean()  # an overall scale is free; only the change of proportions counts
 
-    cons = {"type": "eq", "fun": lambda logl: np.log(freqs(logl) / np.array(targets_hz))}
-    sol = minimize(deviation, prior, constraints=[cons], method="SLSQP", options={"ftol": 1e-14, "maxiter": 200})
+    def constraint(logl: np.ndarray) -> np.ndarray:
+        return np.log(freqs(logl) / np.array(targets_hz))
+
+    def constraint_jacobian(logl: np.ndarray, h: float = 1e-4) -> np.ndarray:
+        # central differences: truncation ~h^2 = 1e-8 and round-off ~1e-15/h = 1e-11 of the O(1) entries; SLSQP's
+        # own one-sided ones (h ~ 1.5e-8, error ~1e-7) left it wandering until its iteration limit, at a point
+        # that moved by ~1 um from one CPU or BLAS kernel to another
+        return np.array([(constraint(logl + h * e) - constraint(logl - h * e)) / (2 * h) for e in np.eye(4)]).T
+
+    # ftol 1e-12 of a deviation ~2e-3: the objective's round-off, carried in by the constraint's (~1e-14), is
+    # ~1e-15, so this is reachable; it converges in ~10 iterations, to lengths that move by ~1 nm with round-off
+    sol = minimize(lambda x: float(change(x) @ change(x)), prior, jac=lambda x: 2 * change(x), method="SLSQP",
+                   constraints=[{"type": "eq", "fun": constraint, "jac": constraint_jacobian}],
+                   options={"ftol": 1e-12, "maxiter": 100})
+    if not sol.success:
+        raise RotorlibError(f"calibrate_rig: the least-change fit to {targets_hz} Hz did not converge "
+                            f"({sol.message}): allowed: targets that a change of the section lengths can meet")
     lengths = np.exp(sol.x)
     stub = [s for s in rotor.sections if not s.lmm]
     all_lengths = tuple(float(x) for x in lengths) + tuple(float(lengths[-1] / counts[-1]) for _ in stub)

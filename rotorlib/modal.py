@@ -5,6 +5,18 @@ mode comes as a conjugate pair; the one with positive imaginary part is kept. It
 its eigenvector traces at every node: splitting ``x + i y`` into a part turning with ``exp(+i w t)`` (from x to y,
 the sense of rotation: forward, FW) and one turning with ``exp(-i w t)`` (backward, BW), the larger part names the
 mode. At rest an isotropic rotor's pairs are degenerate and have no whirl sense (``"--"``).
+
+What is not reported as a mode, and why (each test is relative, so it holds in any units and on any CPU):
+
+* **Overdamped roots** (damping ratio >= 0.99). A double real root (the x and y members of an overdamped pair
+  of an isotropic rotor) can leave the eigen-solver as a complex pair whose imaginary part is round-off
+  (~1e-15 of its size; ~1e-8 if the pair is nearly defective); its damping ratio is 1 to that accuracy.
+* **Rigid-body motions** of a rotor with too few supports (none: 4, one bearing: 2): the null space of K. Their
+  eigenvalues are zero, but round-off spreads a zero double root to ~sqrt(eps) of the largest eigenvalue, in any
+  direction of the complex plane, so no test on the eigenvalue alone separates them from slow genuine modes.
+  They are told by their shapes: a mode whose shape lies mostly (more than half of its kinetic norm
+  ``v^H M v``) in the span of the rigid motions is one; at speed that includes the free rotor's gyroscopic
+  nutation, the rigid tilt at ``Omega Jp / Jd``. :attr:`ModalResult.rigid_body_motions` gives their number.
 """
 
 from __future__ import annotations
@@ -20,7 +32,7 @@ from .description import Rotor
 from .errors import InputError
 from .model import LinearModel, build_model
 
-__all__ = ["CampbellResult", "ModalResult", "campbell", "eigen", "modal"]
+__all__ = ["CampbellResult", "ModalResult", "campbell", "eigen", "modal", "rigid_body_motions"]
 
 
 def _as_model(rotor_or_model: Rotor | LinearModel, model: str, journal: str) -> LinearModel:
@@ -61,6 +73,9 @@ class ModalResult:
     shapes : ndarray
         Complex displacement eigenvectors, one column per mode, each scaled so that its largest translation is 1.
     model : LinearModel
+    rigid_body_motions : int
+        Dimension of the null space of K: the rigid motions the supports leave free (0 for a supported rotor,
+        4 for a free-free one). Their eigenvalues are left out of the modes (see the module's docstring).
     """
 
     speed_rpm: float
@@ -70,6 +85,7 @@ class ModalResult:
     eigenvalues: np.ndarray
     shapes: np.ndarray
     model: LinearModel
+    rigid_body_motions: int = 0
 
     def shape(self, mode: int) -> dict[str, np.ndarray]:
         """Translations of mode ``mode`` (1-based) along the shaft: ``z`` (m) and complex ``x``, ``y``."""
@@ -83,6 +99,35 @@ class ModalResult:
         return [
             (i + 1, float(self.frequencies_hz[i]), self.whirl[i], float(self.damping_ratios[i])) for i in range(k)
         ]
+
+
+def rigid_body_motions(K: np.ndarray, rtol: float = 1e-12) -> np.ndarray:
+    """Orthonormal basis (columns) of the null space of K: the rigid motions that the supports leave free.
+
+    A singular value below ``rtol`` of the largest counts as zero. An assembled K's round-off zeros are ~1e-16 of
+    its largest singular value, while the softest elastic one of a free-free shaft is ~1e-6 of it on the coarse
+    meshes and ~1e-8 at 100 elements to a section (it falls as the cube of the element length): 1e-12 sits
+    between them with four orders to spare on either side.
+
+    Examples
+    --------
+    >>> from rotorlib import load_rotor
+    >>> from rotorlib.model import build_model
+    >>> rig = build_model(load_rotor("data/rig.toml"), "lmm", "spring")
+    >>> rigid_body_motions(rig.K).shape[1], rigid_body_motions(rig.K - rig.K).shape[1]  # supported; no K at all
+    (0, 20)
+    """
+    # K need not be symmetric (linearised film coefficients), hence the SVD rather than eigh
+    _, sv, vt = np.linalg.svd(K)
+    return vt[sv <= rtol * sv[0]].T if sv[0] > 0 else np.eye(K.shape[0])
+
+
+def _rigid_fraction(vec: np.ndarray, R: np.ndarray, M: np.ndarray) -> np.ndarray:
+    """Share of each column's kinetic norm ``v^H M v`` that lies in the span of R (M-orthogonal projection)."""
+    MR = M @ R
+    coef = np.linalg.solve(R.T @ MR, MR.T @ vec)  # R coef is the M-orthogonal projection of each column
+    return np.real(np.sum(np.conj(coef) * ((R.T @ MR) @ coef), axis=0)) / np.real(np.sum(np.conj(vec) * (M @ vec),
+                                                                                            axis=0))
 
 
 def _whirl_sense(v: np.ndarray, n_nodes: int, rtol: float = 1e-6) -> str:
@@ -133,8 +178,14 @@ def modal(
     lam, vec = eigen(m.M, omega * m.J + C, K)
     # Rayleigh's beta K overdamps the stiff local modes (real eigenvalue pairs); spin couples their x and y
     # members into complex pairs with zeta within 1e-4 of 1. They are not vibration modes: keep zeta < 0.99.
+    # That also drops a double real root split by round-off into a pair with an imaginary part of ~1e-15 of it
+    # (zeta = 1 to that accuracy), and the conjugates (Im < 0) go by their sign: an underdamped root's imaginary
+    # part is at least 0.14 of its modulus, so no round-off can flip it.
     zeta = -lam.real / np.abs(lam)
-    keep = (lam.imag > 1e-9 * np.abs(lam).max()) & (zeta < 0.99)
+    keep = (lam.imag > 0) & (zeta < 0.99)
+    R = rigid_body_motions(K)
+    if R.shape[1]:
+        keep &= _rigid_fraction(vec, R, m.M) <= 0.5
     lam, vec = lam[keep], vec[:, keep]
     order = np.argsort(lam.imag)
     lam, vec = lam[order], vec[:, order]
@@ -154,6 +205,7 @@ def modal(
         eigenvalues=lam,
         shapes=shapes,
         model=m,
+        rigid_body_motions=R.shape[1],
     )
 
 

@@ -28,11 +28,18 @@ from rotorlib.model import build_model, undamped_frequencies
 RIG = load_rotor("data/rig.toml")
 CASE2 = load_rotor("data/case2_muszynska.toml")
 
-# The TOML files store lengths rounded to 1 um and Case 2's diameter to 0.1 um: the inference must
-# land within that rounding of them (it does within 0.42 um and 0.012 um); a drift of the stored
-# value or of the model beyond the rounding fails.
+# The TOML files store lengths to 1 um and Case 2's diameter to 0.1 um: the inference must land within
+# that of them; a drift of the stored value or of the model beyond it fails. The rig's lengths were
+# rounded from an earlier fit that stopped at its iteration limit: the converged fit is within 0.78 um
+# of them (Case 2: 0.40 um, diameter 0.012 um). Round-off moves the fits far less than the margin
+# left: the rig's by ~1 nm (test below), Case 2's by up to 0.15 um (four OpenBLAS kernels, by hand).
 LENGTH_TOL = 1e-6
 DIAMETER_TOL = 1e-7
+# How far round-off may move the rig's fit: 10x the largest move measured (1.0 nm over targets changed
+# by 1e-9 and OpenBLAS kernels Haswell, Sandybridge, Nehalem and Prescott), and 20x below what the
+# fit's stopping rule alone bounds (a deviation within 1e-12 of its minimum, curvature 0.8 along the
+# constraint: 1.1e-6 in log-length, 0.2 um on a 180 mm section).
+RIG_FIT_SPREAD_TOL = 1e-8
 
 
 def test_shaft_diameter_from_table1_point_2():
@@ -45,13 +52,26 @@ def test_shaft_diameter_from_table1_point_2():
 
 
 def test_rig_lengths_reproduce_their_inference():
+    """What the inference guarantees: fn1 and fn2 met, and lengths that round-off moves by nanometres.
+
+    The least-change fit once stopped at SLSQP's iteration limit (its finite-difference gradients too
+    noisy for its tolerance), wherever round-off had led it: 76.6868 mm on one CPU, 76.6858 mm on
+    another. It now converges; its spread is measured here over targets changed by +-1e-9 (which
+    moves the true answer by only ~0.2 nm; the rest is the solver's path) and printed.
+    """
     res = calibrate_rig(RIG)
-    np.testing.assert_allclose(
-        res.lengths, [s.length for s in RIG.sections], rtol=0, atol=LENGTH_TOL
+    np.testing.assert_allclose(res.frequencies_hz, RIG_TARGET_HZ, rtol=1e-8)  # the constraint is met
+    runs = np.array(
+        [res.lengths]
+        + [calibrate_rig(RIG, (RIG_TARGET_HZ[0] * (1 + e), RIG_TARGET_HZ[1] * (1 - e))).lengths for e in (1e-9, -1e-9)]
     )
-    np.testing.assert_allclose(
-        res.frequencies_hz, RIG_TARGET_HZ, rtol=1e-8
-    )  # the constraint is met
+    spread = float(np.ptp(runs, axis=0).max())
+    stored = np.array([s.length for s in RIG.sections])
+    print(f"\nrig fit: lengths {', '.join(f'{x * 1e3:.6f}' for x in res.lengths)} mm; spread over targets "
+          f"+-1e-9: {spread * 1e9:.2f} nm; largest difference from rig.toml "
+          f"{np.abs(res.lengths - stored).max() * 1e6:.2f} um")
+    assert spread < RIG_FIT_SPREAD_TOL
+    np.testing.assert_allclose(res.lengths, stored, rtol=0, atol=LENGTH_TOL)
 
 
 @pytest.mark.parametrize("start", ["stored", "perturbed"])

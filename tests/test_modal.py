@@ -28,8 +28,7 @@ from rotorlib import (
     rayleigh_coefficients,
     rotor_from_dict,
 )
-from rotorlib.description import Section, Unbalance
-from rotorlib.modal import eigen
+from rotorlib.description import LinearBearing, Section, Unbalance
 from rotorlib.paths import DATA
 
 CASE1 = load_rotor("data/case1_friswell.toml")
@@ -274,6 +273,7 @@ def test_eq_a10_as_printed_swaps_the_rev_min_factors():
     """
     rig = without_bearing_dampers(load_rotor("data/rig.toml")).replace(damping=None)
     m = build_model(rig, "lmm", "spring")
+    assert not m.C.any()  # the damping is only what ratios() adds
     h = m.n_dof // 2
     w1, w2 = np.sqrt(eigh(m.K[:h, :h], m.M[:h, :h], eigvals_only=True)[:2])
     n1, n2 = w1 * 30 / np.pi, w2 * 30 / np.pi  # rev/min
@@ -281,10 +281,11 @@ def test_eq_a10_as_printed_swaps_the_rev_min_factors():
     den = n2**2 - n1**2
 
     def ratios(alpha, beta):
-        lam, _ = eigen(m.M, alpha * m.M + beta * m.K, m.K)
-        lam = lam[lam.imag > 0]
-        lam = lam[np.argsort(lam.imag)]
-        return (-lam.real / np.abs(lam))[[0, 2]]  # modes 1 and 2 (x/y pairs)
+        # modal's filter, not Im > 0: the stiff modes that beta K overdamps are double real roots, which the
+        # eigen-solver may split into a pair with an imaginary part of ~1e-15 of it (zeta = 1.0 came out first
+        # here on an AMD EPYC); an underdamped mode has Im >= 0.14 |lambda| (zeta < 0.99)
+        r = modal(m, 0, extra_damping=alpha * m.M + beta * m.K)
+        return r.damping_ratios[[0, 2]]  # modes 1 and 2 (x/y pairs)
 
     printed = (
         60 * (n2 * xi1 - n1 * xi2) * n1 * n2 / (np.pi * den),
@@ -297,6 +298,54 @@ def test_eq_a10_as_printed_swaps_the_rev_min_factors():
     assert np.all(np.abs(ratios(*printed) / [xi1, xi2] - 1) > 1)
     np.testing.assert_allclose(ratios(*swapped), [xi1, xi2], rtol=0, atol=1e-9)
     np.testing.assert_allclose(rayleigh_coefficients(w1, w2, xi1, xi2), swapped, rtol=1e-12)
+
+
+def free_free_shaft(elements: int = 30, diameter: float = 0.005, length: float = 1.0):
+    """A uniform steel shaft with no supports, Euler-Bernoulli (no shear) as the closed form assumes."""
+    rotor = rotor_from_dict(
+        {
+            "rotor": {"name": "free-free shaft"},
+            "sections": [{"length": length, "outer_diameter": diameter, "elements": elements,
+                          "E": 211e9, "G": 81.2e9, "density": 7810.0}],
+        }
+    )
+    return rotor.replace(sections=tuple(ShearRigid(**dataclasses.asdict(s)) for s in rotor.sections))
+
+
+@pytest.mark.parametrize("speed", [0.0, 6000.0])
+def test_free_free_shaft_reports_its_first_bending_mode_not_rigid_body_motions(speed):
+    """A free-free uniform beam: f1 = 22.373 sqrt(EI / (m L^3)) / 2 pi, the rigid-body motions left out.
+
+    (beta L)^2 = 4.7300407^2 = 22.373 (Euler-Bernoulli). Tolerance 1e-4 at rest: the FEM keeps the rotary
+    inertia the closed form leaves out, which lowers f1 by ~(r_g / L)^2 (beta L)^2 (r_g = d / 4: 3.9e-5 at
+    L / d = 200, measured; it was 1.5e-4 at L / d = 100, i.e. as d^2), and 30 cubic elements are within 5e-7 of
+    50 and 100. At 6,000 rev/min the gyroscopic effect splits the pair to -3.7e-4 (BW) and
+    +3.0e-4 (FW) of it: they must bracket it within 1e-3. Before, round-off of the four double zero roots
+    (about sqrt(eps) of the largest eigenvalue) came out as modes below 1e-3 Hz, and at speed the rigid
+    rotor's nutation (Omega Jp / Jd = 4e-3 Hz here) too: both are rigid motions, not bending modes.
+    """
+    rotor = free_free_shaft()
+    s = rotor.sections[0]
+    f_exact = 4.730040744862704**2 * math.sqrt(s.E * s.I / (s.density * s.area * s.length**4)) / (2 * math.pi)
+    r = modal(rotor, speed, model="fem")
+    assert r.rigid_body_motions == 4  # translation and tilt in each plane
+    f1 = r.frequencies_hz[:2]
+    print(f"\nfree-free shaft at {speed:.0f} rev/min: f1 = {f1[0]:.5f} / {f1[1]:.5f} Hz {r.whirl[:2]}, closed "
+          f"form {f_exact:.5f} Hz; relative {f1[0] / f_exact - 1:.2e} / {f1[1] / f_exact - 1:.2e}")
+    if speed == 0:
+        np.testing.assert_allclose(f1, f_exact, rtol=1e-4)
+    else:
+        assert r.whirl[:2] == ["BW", "FW"] and f1[0] < f_exact < f1[1]
+        np.testing.assert_allclose(f1, f_exact, rtol=1e-3)
+
+
+def test_one_bearing_leaves_two_rigid_motions_and_a_supported_rotor_none():
+    """A shaft on one bearing can still tilt about it in both planes; the rig is held in every direction."""
+    one = free_free_shaft(elements=10).replace(bearings=(LinearBearing(node=1, kxx=1e6, kyy=1e6),))
+    r = modal(one, 3000, model="fem")
+    assert r.rigid_body_motions == 2
+    assert r.frequencies_hz[0] > 1  # the tilt about the bearing (zero) and its nutation are not listed
+    assert modal(load_rotor("data/rig.toml"), 3000).rigid_body_motions == 0
 
 
 # --------------------------------------------------------------------------------------------------
