@@ -37,9 +37,10 @@ notebooks: venv
 # empty result cache so that every number is recomputed; see CONTRIBUTING.md, "Portable numbers".
 PORTABLE_TESTS := tests/test_modal.py tests/test_calibrate.py tests/test_stability.py
 PORTABLE_NOTEBOOKS := notebooks/01_model-derivation.ipynb notebooks/10_run-up.ipynb
+PORTABLE_CPU ?= generic
 portable: venv
 	tmp=$$(mktemp -d) && trap 'rm -rf "$$tmp"' EXIT && \
-	export NUMBA_CPU_NAME=generic NUMBA_CACHE_DIR="$$tmp/numba" ROTORLIB_CACHE="$$tmp/cache" MPLBACKEND=Agg && \
+	export NUMBA_CPU_NAME=$(PORTABLE_CPU) NUMBA_CACHE_DIR="$$tmp/numba" ROTORLIB_CACHE="$$tmp/cache" MPLBACKEND=Agg && \
 	$(BIN)/pytest -q $(PORTABLE_TESTS) && \
 	QUICK=1 ROTORLIB_FIGURES="$$tmp/figures" $(BIN)/pytest -q -o addopts="" --nbval-lax --nbval-current-env \
 		$(PORTABLE_NOTEBOOKS)
