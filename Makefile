@@ -1,16 +1,19 @@
 # One entry point for setting up, testing and regenerating everything.
 #   make test     set up .venv, lint, run unit tests + doctests, execute every notebook (quick mode) under nbval,
-#                 then test-browser: the explorer (notebook 08) in JupyterLab in headless Chromium (installed if absent)
+#                 then portable (below) and test-browser: the explorer (notebook 08) in JupyterLab in headless
+#                 Chromium (installed if absent)
 #   make figures  set up .venv, execute every notebook at full resolution; figures land in figures/
 #   make lab      open the notebooks in JupyterLab
 #   make bench    run the benchmark scripts (they print their own figures)
+#   make portable the round-off-sensitive tests and notebooks again under numba's generic CPU target (make test
+#                 runs it)
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 USER_ID ?= $(shell id -u)
 
-.PHONY: venv test unit notebooks lint figures lab bench clean-cache test-browser
+.PHONY: venv test unit notebooks portable lint figures lab bench clean-cache test-browser
 
 # git stores notebooks/*.ipynb through nbtool's strip (.gitattributes names the filter; git config says what it runs):
 # outputs saved by any editor never reach a commit. Set on every run, so that an existing .venv gets it too.
@@ -36,7 +39,20 @@ notebooks: venv
 	MPLBACKEND=Agg QUICK=1 ROTORLIB_FIGURES=$(CURDIR)/build/figures-quick $(BIN)/pytest -q -o addopts="" --nbval-lax \
 		--nbval-current-env notebooks/
 
-test: lint unit notebooks test-browser
+test: lint unit notebooks portable test-browser
+
+# The checks whose numbers round-off can move (eigenvalue filters, the least-change fit, chaotic run-ups), again
+# with numba compiling for another CPU (generic x86-64: no AVX, no FMA) into an empty numba cache, and with an
+# empty result cache so that every number is recomputed; see CONTRIBUTING.md, "Portable numbers".
+PORTABLE_TESTS := tests/test_modal.py tests/test_calibrate.py tests/test_stability.py
+PORTABLE_NOTEBOOKS := notebooks/01_model-derivation.ipynb notebooks/10_run-up.ipynb
+PORTABLE_CPU ?= generic
+portable: venv
+	tmp=$$(mktemp -d) && trap 'rm -rf "$$tmp"' EXIT && \
+	export NUMBA_CPU_NAME=$(PORTABLE_CPU) NUMBA_CACHE_DIR="$$tmp/numba" ROTORLIB_CACHE="$$tmp/cache" MPLBACKEND=Agg && \
+	$(BIN)/pytest -q $(PORTABLE_TESTS) && \
+	QUICK=1 ROTORLIB_FIGURES="$$tmp/figures" $(BIN)/pytest -q -o addopts="" --nbval-lax --nbval-current-env \
+		$(PORTABLE_NOTEBOOKS)
 
 # the system's Chromium (apt-get, when /usr/bin/chromium is absent: the step fails saying why if it cannot) driven by
 # Playwright: runs notebook 08 in JupyterLab, moves the explorer's sliders, prints run time and latencies
