@@ -161,8 +161,8 @@ def source_modules(*roots: str) -> tuple[str, ...]:
     Examples
     --------
     >>> mods = source_modules("rotorlib.newmark")
-    >>> mods[:4], "capone" in mods, "plots" in mods
-    (('capone', 'description', 'errors', 'fem'), True, False)
+    >>> {"newmark", "capone", "fem", "lmm"} <= set(mods), "plots" in mods, list(mods) == sorted(mods)
+    (True, False, True)
     """
     if not roots:
         return tuple(_all_modules())

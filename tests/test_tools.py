@@ -162,13 +162,15 @@ def test_what_git_add_stores_is_what_the_cleanliness_check_checks(explorer, tmp_
 def test_make_venv_installs_the_filter_gitattributes_names():
     attributes = (paths.REPO / ".gitattributes").read_text()
     assert "notebooks/*.ipynb filter=nbstrip" in attributes
-    recipe = subprocess.run(["make", "-n", "venv"], cwd=paths.REPO, check=True, capture_output=True, text=True).stdout
+    recipe = subprocess.run(["make", "--no-print-directory", "-n", "venv"], cwd=paths.REPO, check=True,
+                            capture_output=True, text=True).stdout
     assert "git config filter.nbstrip.clean '.venv/bin/python tools/nbtool.py strip'" in recipe
 
 
 def _lab_command(user_id: str) -> str:
-    out = subprocess.run(["make", "-n", "lab", f"USER_ID={user_id}"], cwd=paths.REPO, check=True,
-                         capture_output=True, text=True).stdout
+    # --no-print-directory: under make (make test) a nested make prints directory lines around the recipe
+    out = subprocess.run(["make", "--no-print-directory", "-n", "lab", f"USER_ID={user_id}"], cwd=paths.REPO,
+                         check=True, capture_output=True, text=True).stdout
     return out[out.index("JUPYTER_CONFIG_PATH="):]
 
 
