@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 
 import rotorlib as rl
+from rotorlib.errors import CacheWarning
 from rotorlib.signal import amplitude_spectrum
 
 
@@ -55,6 +56,7 @@ def test_memoize_recomputes_when_inputs_change_and_survives_a_corrupt_file(tmp_p
     assert len(calls) == 2
     key = cache.input_key({"kind": "t", "inputs": {"a": 1.0}, "code": cache.source_key()})
     (tmp_path / "t" / f"{key}.pkl").write_bytes(b"not a pickle")  # a damaged file is recomputed, not trusted
-    assert cache.memoize("t", {"a": 1.0}, work) == [1.0, 2.0] and len(calls) == 3
+    with pytest.warns(CacheWarning, match=f"{key}.pkl is unreadable"):  # named, then recomputed and replaced
+        assert cache.memoize("t", {"a": 1.0}, work) == [1.0, 2.0] and len(calls) == 3
     assert cache.memoize("t", {"a": 1.0}, work) == [1.0, 2.0] and len(calls) == 3
     assert not list((tmp_path / "t").glob("*.tmp"))
