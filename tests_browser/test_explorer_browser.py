@@ -79,8 +79,12 @@ def lab():
     for cell in nb["cells"]:
         if cell["cell_type"] == "code":
             cell["outputs"], cell["execution_count"] = [], None
-    copy = root / NOTEBOOK.name
+    # laid out as in the repository: the static view's ../figures/explorer_default.png is served from the root
+    copy = root / "notebooks" / NOTEBOOK.name
+    copy.parent.mkdir()
     copy.write_text(json.dumps(nb), encoding="utf-8")
+    (root / "figures").mkdir()
+    shutil.copy2(REPO / "figures" / "explorer_default.png", root / "figures")
     for plugin, values in LAB_SETTINGS.items():  # <settings dir>/<package>/<plugin>.jupyterlab-settings
         package, name = plugin.split(":")
         f = tmp / "lab-settings" / package / f"{name}.jupyterlab-settings"
@@ -272,7 +276,7 @@ def test_explorer_in_chromium(lab, browser_page):
     url, token, copy = lab
     written = copy.read_bytes()
     page, errors = browser_page
-    page.goto(f"{url}/lab/tree/{NOTEBOOK.name}?token={token}")
+    page.goto(f"{url}/lab/tree/notebooks/{NOTEBOOK.name}?token={token}")
     _wait_for(page, ".jp-Notebook .jp-CodeCell", "notebook 08 opened in JupyterLab", SERVER_START_TIMEOUT)
     run_seconds, n_cells = _run_all(page, url, token)
 
