@@ -66,7 +66,7 @@ from typing import Any
 
 import numpy as np
 
-from . import paths
+from . import checks, paths
 from .cache import (
     atomic_save_npz,
     atomic_write_bytes,
@@ -340,8 +340,7 @@ class Study:
         if model not in ("lmm", "fem"):
             raise InputError(f"Study: model = {model!r}: allowed: 'lmm' or 'fem'")
         NewmarkScheme(gamma)  # refuses a bad gamma here rather than in every task
-        if not 0 < contact_eccentricity <= 1:
-            raise InputError(f"Study: contact_eccentricity = {contact_eccentricity!r}: allowed: 0 < value <= 1")
+        checks.contact_eccentricity(contact_eccentricity, "Study")
         if me is None:
             mes = {u.me for u in rotor.unbalances}
             if len(mes) != 1:

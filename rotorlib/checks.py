@@ -74,6 +74,21 @@ def finite(value: Any, where: str, name: str, *, low: float | None = None, high:
     return v
 
 
+def contact_eccentricity(value: Any, where: str) -> float:
+    """The eccentricity ratio counted as contact with the bearing wall: 0 < value <= 1, as a float.
+
+    Examples
+    --------
+    >>> contact_eccentricity(np.float64(0.99), "sweep")
+    0.99
+    >>> contact_eccentricity(1.5, "sweep")
+    Traceback (most recent call last):
+    ...
+    rotorlib.errors.InputError: sweep: contact_eccentricity = 1.5: allowed: 0 < value <= 1
+    """
+    return finite(value, where, "contact_eccentricity", low=0, low_open=True, high=1, allowed="0 < value <= 1")
+
+
 def speed_rpm(value: Any, where: str, *, name: str = "speed_rpm", zero: bool = False) -> float:
     """One shaft speed in rev/min: finite and > 0 (>= 0 with ``zero=True``), as a float.
 

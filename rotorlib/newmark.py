@@ -412,8 +412,7 @@ def integrate_batch(
         Optional C-contiguous float64 array ``(n_speeds, n_samples, n_dofs)`` that receives the displacements and
         is returned as ``q`` (a sweep writes its chunks straight into one result this way, with no copy).
     """
-    if not 0 < contact_eccentricity <= 1:
-        raise InputError(f"contact_eccentricity = {contact_eccentricity!r}: allowed: 0 < value <= 1")
+    contact_eccentricity = checks.contact_eccentricity(contact_eccentricity, "integrate_batch")
     speeds = np.atleast_1d(np.asarray(speeds_rpm, dtype=float))
     _check_common(speeds, steps_per_rev, revolutions, discard)
     scheme = scheme or NewmarkScheme()
@@ -623,7 +622,7 @@ def integrate(
     """
     speed_rpm = checks.finite(speed_rpm, "integrate", "speed_rpm", allowed="speeds > 0 rev/min (one number)")
     _check_common(np.array([speed_rpm]), steps_per_rev, revolutions, discard)
-    checks.finite(contact_eccentricity, "integrate", "contact_eccentricity", allowed="0 < value <= 1")
+    checks.contact_eccentricity(contact_eccentricity, "integrate")
     initial_offset = checks.pair(initial_offset, "integrate", "initial_offset", allowed=OFFSET)
     if scheme is not None and not isinstance(scheme, NewmarkScheme):
         raise InputError(f"integrate: scheme = {scheme!r}: allowed: None or a NewmarkScheme")

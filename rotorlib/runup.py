@@ -611,9 +611,9 @@ def integrate_profiles(
         raise InputError(f"integrate_profiles: profiles = {profiles!r:.60}: allowed: a list of one or more "
                          "SpeedProfile (integrate_profile takes one)")
     if sample_rate_hz is not None:
-        checks.finite(sample_rate_hz, "integrate_profiles", "sample_rate_hz",
+        checks.finite(sample_rate_hz, "integrate_profiles", "sample_rate_hz", low=0, low_open=True,
                       allowed="a rate > 0 Hz, or None (every step)")
-    checks.finite(contact_eccentricity, "integrate_profiles", "contact_eccentricity", allowed="0 < value <= 1")
+    contact_eccentricity = checks.contact_eccentricity(contact_eccentricity, "integrate_profiles")
     initial_offset = checks.pair(initial_offset, "integrate_profiles", "initial_offset", allowed=OFFSET)
     if dofs is not None:
         dofs = checks.text_sequence(dofs, "integrate_profiles", "dofs", allowed="DOF labels such as ('x5', 'y5')")
@@ -632,10 +632,6 @@ def integrate_profiles(
                   for p in profiles)  # the kernel's output array holds the longest run for every run
     checks.fits_in_memory(len(profiles) * samples * (len(dofs) if dofs else 2), "integrate_profiles",
                           f"{len(profiles)} profiles of up to {samples:.3g} samples")
-    if sample_rate_hz is not None and not (math.isfinite(sample_rate_hz) and sample_rate_hz > 0):
-        raise InputError(f"sample_rate_hz = {sample_rate_hz!r}: allowed: a rate > 0 Hz, or None (every step)")
-    if not 0 < contact_eccentricity <= 1:
-        raise InputError(f"contact_eccentricity = {contact_eccentricity!r}: allowed: 0 < value <= 1")
     scheme = scheme or NewmarkScheme()
     dofs = tuple(dofs) if dofs is not None else _default_dofs(m)
     rec_idx = np.array([m.dof(d) for d in dofs], dtype=np.int64)

@@ -437,7 +437,7 @@ def sweep(
                                              "sweep", "speeds_rpm"))
     checks.choice(model, ("lmm", "fem"), "sweep", "model")
     checks.finite(gamma, "sweep", "gamma", allowed="gamma >= 0")
-    checks.finite(contact_eccentricity, "sweep", "contact_eccentricity", allowed="0 < value <= 1")
+    contact_eccentricity = checks.contact_eccentricity(contact_eccentricity, "sweep")
     initial_offset = checks.pair(initial_offset, "sweep", "initial_offset", allowed=OFFSET)
     if dofs is not None:
         dofs = checks.text_sequence(dofs, "sweep", "dofs", allowed="DOF labels such as ('x5', 'y5')")
@@ -448,8 +448,6 @@ def sweep(
     _check_common(speeds, steps_per_rev, revolutions, discard, "sweep")
     checks.fits_in_memory(len(speeds) * revolutions * steps_per_rev * (len(dofs) if dofs else 6), "sweep",
                           f"{len(speeds)} speeds x {revolutions!r} revolutions x {steps_per_rev!r} steps")
-    if not 0 < contact_eccentricity <= 1:
-        raise InputError(f"contact_eccentricity = {contact_eccentricity!r}: allowed: 0 < value <= 1")
     if loading is not None:
         rotor = loading_condition(rotor, loading)
     m = build_model(rotor, model, "oil")
