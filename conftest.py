@@ -1,4 +1,5 @@
-"""Test-session settings: the tests and doctests never read or write the developer's cache (.cache/)."""
+"""Test-session settings: the tests and doctests never read or write the developer's cache (.cache/); the paper's rig
+as a shared fixture."""
 
 from __future__ import annotations
 
@@ -14,3 +15,11 @@ def _session_cache(tmp_path_factory):
     paths.CACHE = tmp_path_factory.mktemp("rotorlib-cache")
     yield
     paths.CACHE = old
+
+
+@pytest.fixture(scope="session")
+def rig():
+    """The paper's rig (``data/rig.toml``), loaded once: a Rotor is frozen, so every test can share it."""
+    from rotorlib import load_rotor
+
+    return load_rotor("data/rig.toml")

@@ -49,10 +49,6 @@ ME = 1.1838e-4  # paper Sect. 4
 REPO = Path(rl.__file__).resolve().parents[1]
 
 
-@pytest.fixture(scope="module")
-def rig():
-    return rl.load_rotor("data/rig.toml")
-
 
 @pytest.fixture(scope="module")
 def cluster():

@@ -33,10 +33,6 @@ def results():
     return probe_inputs.run_all(limit=120.0)
 
 
-@pytest.fixture(scope="module")
-def rig():
-    return rl.load_rotor("data/rig.toml")
-
 
 def test_probe_list_covers_the_categories():
     probes = probe_inputs.probes()

@@ -46,10 +46,6 @@ SPEEDS = [2000.0, 3000.0]
 REPO = Path(rl.__file__).resolve().parents[1]
 
 
-@pytest.fixture(scope="module")
-def rig():
-    return rl.load_rotor("data/rig.toml")
-
 
 @pytest.fixture
 def cache_dir(tmp_path, monkeypatch):

@@ -19,11 +19,6 @@ from rotorlib.sweeps import sweep
 
 
 @pytest.fixture(scope="module")
-def rig():
-    return rl.load_rotor("data/rig.toml")
-
-
-@pytest.fixture(scope="module")
 def study(rig):
     # 2,000 rev/min: synchronous (period-1); 6,000 rev/min: first-mode whip. Short records keep the test fast:
     # 48 discarded revolutions settle the synchronous orbit (its transient decays within ~50), 24 recorded are the

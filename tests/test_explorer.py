@@ -22,7 +22,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from rotorlib import integrate, load_rotor
+from rotorlib import integrate
 from rotorlib.errors import InputError
 from rotorlib.explorer import (
     CASCADE_SPEEDS,
@@ -40,10 +40,6 @@ RUN = {"revolutions": 30, "discard": 20, "steps_per_rev": 64}
 DOFS = ("x5", "y5", "x3", "y3", "x4", "y4")
 GRID = [2000.0, 3000.0, 6000.0]
 
-
-@pytest.fixture(scope="module")
-def rig():
-    return load_rotor("data/rig.toml")
 
 
 @pytest.fixture(scope="module")

@@ -34,10 +34,6 @@ from rotorlib.reference import integrate_ivp
 C = 0.3e-3  # rig clearance (m)
 
 
-@pytest.fixture(scope="module")
-def rig():
-    return rl.load_rotor("data/rig.toml")
-
 
 def _harmonic(q: np.ndarray, steps_per_rev: int) -> np.ndarray:
     """Complex amplitude Q with q = Re(Q e^{i tau}) over whole revolutions (exact for a sampled 1x sinusoid)."""

@@ -38,10 +38,6 @@ SPEEDS = [1500.0, 2800.0, 3000.0, 4400.0, 6000.0]
 REL = 1e-12  # m -> µm is one multiplication: only float rounding separates plotted and library values
 
 
-@pytest.fixture(scope="module")
-def rig():
-    return rl.load_rotor("data/rig.toml")
-
 
 @pytest.fixture(scope="module")
 def lc1(rig):

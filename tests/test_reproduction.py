@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from rotorlib import load_rotor, loading_condition, sweep
+from rotorlib import loading_condition, sweep
 from rotorlib.compare import agreement
 from rotorlib.landmarks import landmarks
 from rotorlib.paperdata import paper_value, table5
@@ -26,10 +26,6 @@ SPEEDS = np.arange(600, 16000 + 1, 100)
 STEP = 100.0  # rev/min: every boundary below is a computed speed, within one step of the true change
 DISCARD, RECORD = 200, 100
 
-
-@pytest.fixture(scope="module")
-def rig():
-    return load_rotor("data/rig.toml")
 
 
 def _run(rig, lc):

@@ -26,10 +26,6 @@ from rotorlib.sweeps import loading_condition
 C = 0.3e-3  # rig clearance (m)
 
 
-@pytest.fixture(scope="module")
-def rig():
-    return rl.load_rotor("data/rig.toml")
-
 
 # -------------------------------------------------------------------------------------------- the profile
 

@@ -32,12 +32,6 @@ from rotorlib.stability import (
 )
 from rotorlib.statics import static_equilibrium
 
-
-@pytest.fixture(scope="module")
-def rig():
-    return rl.load_rotor("data/rig.toml")
-
-
 # ------------------------------------------------------------------------------------------ 1. coefficients
 
 

@@ -11,11 +11,6 @@ from rotorlib.errors import InputError
 from rotorlib.statics import equilibrium_locus, static_equilibrium
 
 
-@pytest.fixture(scope="module")
-def rig():
-    return rl.load_rotor("data/rig.toml")
-
-
 def test_journal_load_is_the_moment_balance_about_the_left_bearing(rig):
     # bearing at node 2 and journal at node 5 make the shaft statically determinate: the journal carries
     # sum(m_i g (z_i - z_2)) / (z_5 - z_2), whatever the shaft's flexibility (1e-12 relative)

@@ -23,7 +23,6 @@ import math
 import numpy as np
 import pytest
 
-import rotorlib as rl
 import rotorlib.sweeps as sw
 from rotorlib import paths
 from rotorlib.cache import cache_path, input_key
@@ -35,10 +34,6 @@ C = 0.3e-3  # rig clearance (m)
 TINY = {"revolutions": 16, "discard": 2, "steps_per_rev": 64}
 HEAVY_ME = 1.2e-3  # ten times the paper's disc unbalance (1.1838e-4 kg m)
 
-
-@pytest.fixture(scope="module")
-def rig():
-    return rl.load_rotor("data/rig.toml")
 
 
 @pytest.fixture
