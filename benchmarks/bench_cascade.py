@@ -40,7 +40,7 @@ from _common import machine_load  # noqa: E402  (benchmarks/_common.py, beside t
 
 import rotorlib as rl  # noqa: E402
 import rotorlib.newmark as nm  # noqa: E402
-from rotorlib.capone import capone_jacobian  # noqa: E402
+from rotorlib.bearings.short import capone_jacobian  # noqa: E402
 from rotorlib.reference import integrate_ivp  # noqa: E402
 from rotorlib.sweeps import loading_condition, sweep  # noqa: E402
 
@@ -213,8 +213,8 @@ def numpy_kernel(P, wc, ws, wg, Q, state0, g_init, dtau, coef, n_steps, n_skip, 
     """The numba kernel's step, written in numpy: every operation vectorised across the speeds.
 
     Same scheme, same predictor and the same damped Newton iteration on the journal (Capone force and Jacobian for
-    all speeds in one call of ``rotorlib.capone.capone_jacobian``). Per-speed failures are not handled (none occur
-    in the benchmark's sweeps; the function stops if one does).
+    all speeds in one call of ``rotorlib.bearings.short.capone_jacobian``). Per-speed failures are not handled
+    (none occur in the benchmark's sweeps; the function stops if one does).
     """
     n = P.shape[1]
     a0, a1, a2, a3, a4, a5 = coef

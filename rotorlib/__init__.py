@@ -10,7 +10,7 @@ The public API (kept stable for notebooks, scripts and users):
   :func:`format_regime_table` prints a sweep's regimes in the form of the paper's Table 5.
 """
 
-from .capone import capone_force, capone_jacobian
+from .bearings.short import capone_force, capone_jacobian
 from .description import Rotor, load_rotor, rotor_from_dict
 from .errors import ContactError, DivergenceError, InputError, RotorFileError, RotorlibError
 from .modal import CampbellResult, ModalResult, campbell, modal

@@ -53,7 +53,16 @@ _PACKAGE = __name__.rpartition(".")[0]  # "rotorlib"
 # Every module's source as it was when this module was imported (with the package, so as its modules were): the
 # keys describe the code this process runs, even if a file is edited later in the session (the key follows the
 # edit once the process restarts and imports it)
-_SOURCES: dict[str, bytes] = {f.stem: f.read_bytes() for f in sorted(_PACKAGE_DIR.glob("*.py"))}
+def _module_name(f: Path) -> str:
+    """``sweeps.py`` -> ``"sweeps"``, ``bearings/short.py`` -> ``"bearings.short"``, ``bearings/__init__.py`` ->
+    ``"bearings"`` (the package's own ``__init__.py`` stays ``"__init__"``)."""
+    parts = list(f.relative_to(_PACKAGE_DIR).with_suffix("").parts)
+    if parts[-1] == "__init__" and len(parts) > 1:
+        parts.pop()
+    return ".".join(parts)
+
+
+_SOURCES: dict[str, bytes] = {_module_name(f): f.read_bytes() for f in sorted(_PACKAGE_DIR.rglob("*.py"))}
 # header of a memoized entry: magic, then the key and the SHA-256 of the pickle that follows, one line each
 _MEMO_MAGIC = b"rotorlib-memo-1\n"
 # cache folders found unusable in this process: each is warned about once
@@ -115,26 +124,38 @@ def _analysed(name: str) -> tuple[frozenset[str], str]:
     """
     tree = ast.parse(_SOURCES[name], filename=f"{name}.py")
     found: set[str] = set()
+    # the package a relative import starts from: a subpackage's own name for its __init__, else the module's parent
+    is_package = name != "__init__" and any(m.startswith(name + ".") for m in _SOURCES)
+    here = name.split(".") if is_package else name.split(".")[:-1]
+
+    def module_of(dotted: str) -> str:
+        """The longest prefix of ``dotted`` that is a rotorlib module (``"__init__"`` for the package itself)."""
+        parts = dotted.split(".") if dotted else []
+        while parts:
+            if ".".join(parts) in _SOURCES:
+                return ".".join(parts)
+            parts.pop()
+        return "__init__"
 
     def add(target: str, names: list[str]) -> None:
-        if target:  # from .x import a, b / from rotorlib.x import a
-            found.add(target.split(".")[0])
-            return
-        for n in names:  # from . import x: a module, or a name of the package's __init__
-            found.add(n if n in _SOURCES else "__init__")
+        # from .x import a, b / from rotorlib.x import a / from . import x (a module, or a name of the __init__)
+        for n in names:
+            sub = f"{target}.{n}" if target else n
+            found.add(sub if sub in _SOURCES else module_of(target))
 
     for node in ast.walk(tree):
         if isinstance(node, ast.ImportFrom):
             names = [a.name for a in node.names]
-            if node.level == 1:
-                add(node.module or "", names)
+            if node.level >= 1:
+                base = here[:len(here) - (node.level - 1)] if node.level > 1 else here
+                add(".".join([*base, *([node.module] if node.module else [])]), names)
             elif node.level == 0 and node.module and node.module.split(".")[0] == _PACKAGE:
                 add(node.module.partition(".")[2], names)
         elif isinstance(node, ast.Import):
             for a in node.names:
                 head, _, rest = a.name.partition(".")
                 if head == _PACKAGE:
-                    found.add(rest.split(".")[0] if rest else "__init__")
+                    found.add(module_of(rest))
         elif isinstance(node, ast.Module | ast.ClassDef | ast.FunctionDef | ast.AsyncFunctionDef):
             body = node.body
             if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) \
@@ -161,7 +182,7 @@ def source_modules(*roots: str) -> tuple[str, ...]:
     Examples
     --------
     >>> mods = source_modules("rotorlib.newmark")
-    >>> {"newmark", "capone", "fem", "lmm"} <= set(mods), "plots" in mods, list(mods) == sorted(mods)
+    >>> {"newmark", "bearings.short", "fem", "lmm"} <= set(mods), "plots" in mods, list(mods) == sorted(mods)
     (True, False, True)
     """
     if not roots:

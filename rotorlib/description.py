@@ -10,28 +10,32 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+import itertools
 import json
 import math
 import numbers
 import re
 import tomllib
 import warnings
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from .errors import InputError, PlausibilityWarning, RotorFileError
+from .bearings import FILM_MODELS, film_model
+from .errors import InputError, PlausibilityWarning, RotorFileError, ValidityWarning
 
 __all__ = [
+    "COEFFICIENTS",
     "Damping",
     "JournalBearing",
     "LinearBearing",
     "Point",
     "Rotor",
     "Section",
+    "StaticLoad",
     "Unbalance",
     "load_rotor",
     "rotor_from_dict",
@@ -90,24 +94,65 @@ class Point:
     label: str = ""
 
 
+COEFFICIENTS = ("kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy")
+
+
 @dataclass(frozen=True)
 class LinearBearing:
-    """A linear spring-damper bearing acting on the translations of one node."""
+    """A linear spring-damper bearing acting on the translations of one node: full 2x2 stiffness and damping.
+
+    The force on the shaft is ``-K q - C q'`` with ``K = [[kxx, kxy], [kyx, kyy]]`` (N/m) and ``C`` alike (N s/m);
+    cross-coupled terms (``kxy != kyx``) are what an oil film's linearisation has. With ``speeds_rpm`` given, every
+    coefficient is a tuple of values at those speeds (strictly increasing), interpolated linearly between them
+    (ROSS's convention for tabulated bearings); a speed outside the table is refused, not extrapolated.
+
+    Examples
+    --------
+    >>> b = LinearBearing(node=2, kxx=(1e6, 2e6), kyy=(1e6, 2e6), speeds_rpm=(1000.0, 3000.0))
+    >>> K, C = b.coefficients(2000.0)
+    >>> K.tolist(), C.tolist()
+    ([[1500000.0, 0.0], [0.0, 1500000.0]], [[0.0, 0.0], [0.0, 0.0]])
+    """
 
     node: int
-    kxx: float
-    kyy: float
-    cxx: float = 0.0
-    cyy: float = 0.0
+    kxx: float | tuple[float, ...]
+    kyy: float | tuple[float, ...]
+    cxx: float | tuple[float, ...] = 0.0
+    cyy: float | tuple[float, ...] = 0.0
     label: str = ""
+    kxy: float | tuple[float, ...] = 0.0
+    kyx: float | tuple[float, ...] = 0.0
+    cxy: float | tuple[float, ...] = 0.0
+    cyx: float | tuple[float, ...] = 0.0
+    speeds_rpm: tuple[float, ...] = ()
+
+    @property
+    def tabulated(self) -> bool:
+        """True if the coefficients depend on speed (a table over :attr:`speeds_rpm`)."""
+        return bool(self.speeds_rpm)
+
+    def coefficients(self, speed_rpm: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Stiffness ``K`` (N/m) and damping ``C`` (N s/m), 2x2, at ``speed_rpm`` (needed only if tabulated)."""
+        if not self.tabulated:
+            v = [float(getattr(self, k)) for k in COEFFICIENTS]
+        else:
+            lo, hi = self.speeds_rpm[0], self.speeds_rpm[-1]
+            if speed_rpm is None or not lo <= speed_rpm <= hi:
+                name = self.label or f"the bearing at node {self.node}"
+                raise InputError(f"{name}: speed {speed_rpm!r} rev/min: allowed: {lo:g}..{hi:g} rev/min, the range "
+                                 "of its coefficient table (speeds_rpm); it is not extrapolated")
+            v = [float(np.interp(speed_rpm, self.speeds_rpm, getattr(self, k))) for k in COEFFICIENTS]
+        return np.array(v[:4]).reshape(2, 2), np.array(v[4:]).reshape(2, 2)
 
 
 @dataclass(frozen=True)
 class JournalBearing:
-    """The plain (short) journal bearing whose oil film is modelled by Capone's force.
+    """A plain journal bearing whose oil film is a nonlinear force element (a model of :mod:`rotorlib.bearings`).
 
-    ``spring`` is the linear bearing that stands in for it where the paper replaces the oil film by a spring
-    (natural frequencies, Rayleigh fit, Fig. 10); None if the description gives none.
+    ``model`` names the film model (``"short"``: Capone's short-bearing force, the paper's). ``spring`` is an
+    optional linear bearing that stands in for it where the paper replaces the oil film by a spring (natural
+    frequencies at rest, Rayleigh fit, Fig. 10); no analysis needs one (the film is linearised where linear
+    coefficients are needed).
     """
 
     node: int
@@ -116,6 +161,23 @@ class JournalBearing:
     clearance: float
     viscosity: float
     spring: LinearBearing | None = None
+    model: str = "short"
+    label: str = ""
+
+    @property
+    def name(self) -> str:
+        """The label, or a name made from the node."""
+        return self.label or f"journal at node {self.node}"
+
+
+@dataclass(frozen=True)
+class StaticLoad:
+    """A constant force (N) on the translations of a node besides gravity: a gear mesh, a process load."""
+
+    node: int
+    fx: float = 0.0
+    fy: float = 0.0
+    label: str = ""
 
 
 @dataclass(frozen=True)
@@ -147,8 +209,9 @@ class Rotor:
     sections: tuple[Section, ...]
     points: tuple[Point, ...] = ()
     bearings: tuple[LinearBearing, ...] = ()
-    journal: JournalBearing | None = None
+    journals: tuple[JournalBearing, ...] = ()
     unbalances: tuple[Unbalance, ...] = ()
+    loads: tuple[StaticLoad, ...] = ()
     damping: Damping | None = None
     lmm_shaft_mass: str = "massless"
     gravity: float = 9.81
@@ -179,8 +242,43 @@ class Rotor:
         """Return a copy with some fields replaced (``dataclasses.replace``)."""
         return dataclasses.replace(self, **changes)
 
-    def with_journal(self, **changes: float) -> Rotor:
-        """Return a copy whose journal bearing has some of ``clearance``, ``viscosity``, ... replaced.
+    @property
+    def journal(self) -> JournalBearing | None:
+        """The oil-film bearing of a rotor with one (None without any); a rotor with several is refused.
+
+        Code written for one film reads this; code for any rotor reads :attr:`journals`.
+        """
+        if len(self.journals) > 1:
+            raise InputError(f"{self.name} has {len(self.journals)} oil-film bearings "
+                             f"({', '.join(j.name for j in self.journals)}): allowed here: a rotor with one (this "
+                             "use reads rotor.journal; rotor.journals holds them all)")
+        return self.journals[0] if self.journals else None
+
+    def journal_index(self, which: int | str) -> int:
+        """Index in :attr:`journals` of a film named by index (0-based), label or ``"node<k>"``.
+
+        Examples
+        --------
+        >>> load_rotor("data/rig.toml").journal_index("journal")
+        0
+        """
+        names = [j.label for j in self.journals]
+        if isinstance(which, numbers.Integral) and not isinstance(which, bool) and 0 <= which < len(self.journals):
+            return int(which)
+        if isinstance(which, str):
+            if which in names:
+                return names.index(which)
+            for i, j in enumerate(self.journals):
+                if which == f"node{j.node}":
+                    return i
+        raise InputError(f"{self.name}: journal {which!r}: allowed: an index 0..{len(self.journals) - 1}, a label "
+                         f"({', '.join(repr(n) for n in names if n) or 'none given'}) or 'node<k>' "
+                         f"({', '.join(f'node{j.node}' for j in self.journals)})")
+
+    def with_journal(self, which: int | str | None = None, **changes: float) -> Rotor:
+        """Return a copy whose oil-film bearing(s) have some of ``clearance``, ``viscosity``, ... replaced.
+
+        ``which`` names one film (:meth:`journal_index`); None changes every film (the same oil, say).
 
         Examples
         --------
@@ -188,8 +286,8 @@ class Rotor:
         >>> rotor.with_journal(clearance=0.25e-3).journal.clearance
         0.00025
         """
-        if self.journal is None:
-            raise RotorFileError(f"{self.name}: [journal] is absent: this rotor has no journal bearing to change")
+        if not self.journals:
+            raise RotorFileError(f"{self.name}: no oil-film bearing ([[journals]] or [journal]) to change")
         # A variant gets the checks a file gets: a zero clearance or a NaN viscosity would
         # otherwise reach the oil-film force. Node and spring stay (they need rotor_from_dict).
         ck = _Checker(f"{self.name}: with_journal")
@@ -197,11 +295,15 @@ class Rotor:
         for k, v in changes.items():
             if k not in film:
                 raise ck.fail(f"journal.{k}", v, f"one of {', '.join(film)}")
-        values = {k: getattr(self.journal, k) for k in film}
-        values |= {k: _plain(v) for k, v in changes.items()}
-        t = ck.table("journal", {"node": self.journal.node, **values}, "journal")
-        _check_clearance(ck, t)
-        return self.replace(journal=dataclasses.replace(self.journal, **{k: t[k] for k in changes}))
+        targets = range(len(self.journals)) if which is None else [self.journal_index(which)]
+        journals = list(self.journals)
+        for i in targets:
+            values = {k: getattr(journals[i], k) for k in film}
+            values |= {k: _plain(v) for k, v in changes.items()}
+            t = ck.table("journal", {"node": journals[i].node, **values}, "journal")
+            _check_clearance(ck, t, "journal")
+            journals[i] = dataclasses.replace(journals[i], **{k: t[k] for k in changes})
+        return self.replace(journals=tuple(journals))
 
     def with_unbalance(self, me: float | tuple[float, ...], phase_deg: float | tuple[float, ...]) -> Rotor:
         """Return a copy with the magnitude and phase of every unbalance set (scalars apply to all).
@@ -275,6 +377,41 @@ _POS_INT = (lambda v: v >= 1, "an integer >= 1")
 _TEXT = (lambda v: True, "a string")
 _BOOL = (lambda v: True, "true or false")
 
+# a bearing coefficient: one number, or one per speed of the bearing's speeds_rpm table
+_COEF = "coefficient"
+_LIST = (lambda v: True, "a list")
+# where a station sits: a node number or an axial position (m from the left end of the first section)
+_NODE = (_INT, False, _POS_INT)
+_Z = (_REAL, False, _NONNEG)
+_FILM = {
+    "node": _NODE,
+    "z": _Z,
+    "model": (str, False, _TEXT),
+    "label": (str, False, _TEXT),
+    "diameter": (_REAL, True, _POS),
+    "length": (_REAL, True, _POS),
+    "clearance": (_REAL, True, _POS),
+    "viscosity": (_REAL, True, _POS),
+    "spring": (dict, False, (lambda v: True, "a table {kxx, kyy, cxx, cyy, ...}")),
+    "source": (str, False, _TEXT),
+}
+_LINEAR = {
+    "node": _NODE,
+    "z": _Z,
+    "model": (str, False, _TEXT),
+    "label": (str, False, _TEXT),
+    "kxx": (_COEF, True, _NONNEG),
+    "kyy": (_COEF, True, _NONNEG),
+    "kxy": (_COEF, False, _ANY_REAL),
+    "kyx": (_COEF, False, _ANY_REAL),
+    "cxx": (_COEF, False, _NONNEG),
+    "cyy": (_COEF, False, _NONNEG),
+    "cxy": (_COEF, False, _ANY_REAL),
+    "cyx": (_COEF, False, _ANY_REAL),
+    "speeds_rpm": (list, False, _LIST),
+    "source": (str, False, _TEXT),
+}
+
 _SCHEMA: dict[str, dict[str, tuple]] = {
     "rotor": {
         "name": (str, True, _TEXT),
@@ -294,7 +431,8 @@ _SCHEMA: dict[str, dict[str, tuple]] = {
         "source": (str, False, _TEXT),
     },
     "points": {
-        "node": (_INT, True, _POS_INT),
+        "node": _NODE,
+        "z": _Z,
         "label": (str, False, _TEXT),
         "mass": (_REAL, False, _POS),
         "Jd": (_REAL, False, _NONNEG),
@@ -305,35 +443,23 @@ _SCHEMA: dict[str, dict[str, tuple]] = {
         "density": (_REAL, False, _POS),
         "source": (str, False, _TEXT),
     },
-    "bearings": {
-        "node": (_INT, True, _POS_INT),
-        "label": (str, False, _TEXT),
-        "kxx": (_REAL, True, _NONNEG),
-        "kyy": (_REAL, True, _NONNEG),
-        "cxx": (_REAL, False, _NONNEG),
-        "cyy": (_REAL, False, _NONNEG),
-        "source": (str, False, _TEXT),
-    },
-    "journal": {
-        "node": (_INT, True, _POS_INT),
-        "diameter": (_REAL, True, _POS),
-        "length": (_REAL, True, _POS),
-        "clearance": (_REAL, True, _POS),
-        "viscosity": (_REAL, True, _POS),
-        "spring": (dict, False, (lambda v: True, "a table {kxx, kyy, cxx, cyy}")),
-        "source": (str, False, _TEXT),
-    },
-    "journal.spring": {
-        "kxx": (_REAL, True, _NONNEG),
-        "kyy": (_REAL, True, _NONNEG),
-        "cxx": (_REAL, False, _NONNEG),
-        "cyy": (_REAL, False, _NONNEG),
-        "source": (str, False, _TEXT),
-    },
+    "bearings": _LINEAR,
+    "film": _FILM,
+    "journal": {k: v for k, v in _FILM.items()},
+    "spring": {k: v for k, v in _LINEAR.items() if k not in ("node", "z", "model", "label")},
     "unbalance": {
-        "node": (_INT, True, _POS_INT),
+        "node": _NODE,
+        "z": _Z,
         "me": (_REAL, True, _NONNEG),
         "phase_deg": (_REAL, False, _ANY_REAL),
+        "source": (str, False, _TEXT),
+    },
+    "loads": {
+        "node": _NODE,
+        "z": _Z,
+        "label": (str, False, _TEXT),
+        "fx": (_REAL, False, _ANY_REAL),
+        "fy": (_REAL, False, _ANY_REAL),
         "source": (str, False, _TEXT),
     },
     "damping": {
@@ -353,6 +479,7 @@ _TOP = {
     "bearings": list,
     "journal": dict,
     "unbalance": list,
+    "loads": list,
     "damping": dict,
     "lmm": dict,
 }
@@ -383,6 +510,9 @@ class _Checker:
                     raise self.fail(f"{key}.{k}", _MISSING, f"{allowed} (this key is required)")
                 continue
             v = data[k]
+            if types is _COEF:
+                out[k] = self.coefficient(f"{key}.{k}", v, check, allowed)
+                continue
             # bool is an int in Python; a number field must not accept true/false
             ok_type = isinstance(v, types) and (types is bool or not isinstance(v, bool))
             if not ok_type:
@@ -394,6 +524,18 @@ class _Checker:
             out[k] = float(v) if types is _REAL else int(v) if types is _INT else v
         return out
 
+    def coefficient(self, key: str, v: Any, check: Callable[[float], bool], allowed: str) -> float | tuple[float, ...]:
+        """A bearing coefficient: one number, or a list of them (one per speed of the bearing's table)."""
+        values = v if isinstance(v, list) else [v]
+        for x in values:
+            if not isinstance(x, _REAL) or isinstance(x, bool) or not math.isfinite(x) or not check(x):
+                raise self.fail(key, v, f"{allowed}, or a list of them (one per speed of speeds_rpm)")
+        if not isinstance(v, list):
+            return float(v)
+        if not values:
+            raise self.fail(key, v, f"{allowed}, or a non-empty list of them (one per speed of speeds_rpm)")
+        return tuple(float(x) for x in values)
+
 
 _MISSING = object()
 
@@ -403,11 +545,11 @@ def _plain(value: Any) -> Any:
     return value.item() if hasattr(value, "item") and not isinstance(value, bool) else value
 
 
-def _check_clearance(ck: _Checker, t: dict[str, Any]) -> None:
+def _check_clearance(ck: _Checker, t: dict[str, Any], key: str) -> None:
     """A radial clearance at least the journal's radius leaves no journal in the bore: refuse it."""
     radius = t["diameter"] / 2
     if t["clearance"] >= radius:
-        raise ck.fail("journal.clearance", t["clearance"], f"a radial clearance less than the journal radius "
+        raise ck.fail(f"{key}.clearance", t["clearance"], f"a radial clearance less than the journal radius "
                                                            f"diameter / 2 = {radius:g} m (about 1e-3 of it in "
                                                            "practice)")
 
@@ -462,17 +604,16 @@ def _implausible(rotor: Rotor, where: str) -> list[str]:
             check(f"sections[{i}].density", s.density, "density")
         check(f"sections[{i}].elements", s.elements, "elements")
     check("rotor.gravity", rotor.gravity, "gravity")
-    for i, b in enumerate(rotor.bearings, 1):
-        for k in ("kxx", "kyy"):
-            check(f"bearings[{i}].{k}", getattr(b, k), "k")
-        for k in ("cxx", "cyy"):
-            check(f"bearings[{i}].{k}", getattr(b, k), "c")
-    j = rotor.journal
-    if j is not None:
-        check("journal.diameter", j.diameter, "diameter")
-        check("journal.viscosity", j.viscosity, "viscosity")
-        check("journal.clearance", j.clearance, "clearance/radius", 2 * j.clearance / j.diameter)
-        check("journal.length", j.length, "length/diameter", j.length / j.diameter)
+    for b in rotor.bearings:
+        name = b.label or f"bearing at node {b.node}"
+        for k in COEFFICIENTS:
+            for v in np.atleast_1d(getattr(b, k)):
+                check(f"{name}: {k}", abs(float(v)), k[0])
+    for j in rotor.journals:
+        check(f"{j.name}: diameter", j.diameter, "diameter")
+        check(f"{j.name}: viscosity", j.viscosity, "viscosity")
+        check(f"{j.name}: clearance", j.clearance, "clearance/radius", 2 * j.clearance / j.diameter)
+        check(f"{j.name}: length", j.length, "length/diameter", j.length / j.diameter)
     # masses and inertias against the shaft: a point 300 times the whole shaft's mass (the rig's discs are 1.4
     # times it, Case 2's 4.5) or with a radius of gyration sqrt(J / m) longer than the shaft is kg for g, or
     # kg mm^2 for kg m^2
@@ -493,7 +634,7 @@ def _implausible(rotor: Rotor, where: str) -> list[str]:
     # an unbalance moves the mass centre of the rotor by me / M; it cannot move it beyond the rotor's largest radius
     mass = shaft_mass + sum(p.mass for p in rotor.points)
     # (a point's radius from Jp = m r^2 / 2, a solid disc's)
-    radius = max([s.outer_diameter / 2 for s in rotor.sections] + ([j.diameter / 2] if j else [])
+    radius = max([s.outer_diameter / 2 for s in rotor.sections] + [j.diameter / 2 for j in rotor.journals]
                  + [math.sqrt(2 * p.Jp / p.mass) for p in rotor.points])
     for i, u in enumerate(rotor.unbalances, 1):
         if mass > 0 and u.me > mass * radius:
@@ -556,8 +697,8 @@ def load_rotor(path: str | Path) -> Rotor:
         raise RotorFileError(f"{p.name}: not valid TOML ({exc}{shown}): allowed: a TOML file per data/README.md"
                              ) from exc
     rotor, notes = _build(data, p.name, str(p))
-    for note in notes:
-        warnings.warn(note, PlausibilityWarning, stacklevel=2)
+    for note, category in notes:
+        warnings.warn(note, category, stacklevel=2)
     return rotor
 
 
@@ -581,13 +722,13 @@ def rotor_from_dict(data: Mapping[str, Any], where: str = "<dict>", source: str 
     written as m) load with a :class:`~rotorlib.errors.PlausibilityWarning` naming the value and the range.
     """
     rotor, notes = _build(data, where, source)
-    for note in notes:
-        warnings.warn(note, PlausibilityWarning, stacklevel=2)
+    for note, category in notes:
+        warnings.warn(note, category, stacklevel=2)
     return rotor
 
 
-def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, list[str]]:
-    """The checked rotor and the plausibility notes on it (warned by the public callers)."""
+def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, list[tuple[str, type[Warning]]]]:
+    """The checked rotor and the notes on it with their warning class (warned by the public callers)."""
     if not isinstance(where, str):
         raise InputError(f"rotor_from_dict: where = {where!r}: allowed: a string (the name shown in errors)")
     ck = _Checker(where)
@@ -635,7 +776,13 @@ def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, lis
                 lmm=t.get("lmm", True),
             )
         )
-    n_nodes = len(sections) + 1
+    # Stations given by axial position split the section they fall in, so the mesh and the lumped points follow
+    # them; node numbers given in the file are those of the sections as written.
+    entries = [(table, i, e) for table in ("points", "bearings", "unbalance", "loads")
+               for i, e in enumerate(data.get(table, []), 1)]
+    if "journal" in data:
+        entries.append(("journal", 0, data["journal"]))
+    sections, renumber = _split_at_stations(ck, sections, entries)
     lmm_flags = [s.lmm for s in sections]
     if not any(lmm_flags):
         raise ck.fail("sections[*].lmm", False, "at least one section with lmm = true")
@@ -644,29 +791,37 @@ def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, lis
         if not lmm_flags[i]:
             raise ck.fail(f"sections[{i + 1}].lmm", False, "false only for end stubs (sections outside the others)")
     lmm_nodes = set(range(first + 1, last + 3))
+    node_z = [0.0]
+    for sec in sections:
+        node_z.append(node_z[-1] + sec.length)
 
-    def check_node(key: str, node: int) -> int:
-        if not 1 <= node <= n_nodes:
-            raise ck.fail(key, node, f"an existing node 1..{n_nodes}")
+    def station(key: str, t: dict[str, Any]) -> int:
+        """The node of an entry given by ``node`` (as written) or ``z`` (m), checked to lie on the LMM."""
+        if ("node" in t) == ("z" in t):
+            raise ck.fail(f"{key}.node", t.get("node", _MISSING),
+                          "exactly one of node (a node number) or z (axial position, m) per entry")
+        node = renumber(t["node"], f"{key}.node") if "node" in t else _node_at(t["z"], node_z)
         if node not in lmm_nodes:
-            raise ck.fail(key, node, f"a node of the lumped-mass model {min(lmm_nodes)}..{max(lmm_nodes)} "
-                                     "(this one lies on an FEM-only end stub)")
+            what = f"{key}.node" if "node" in t else f"{key}.z"
+            raise ck.fail(what, t.get("node", t.get("z")),
+                          f"a station of the lumped-mass model, z = {node_z[min(lmm_nodes) - 1]:g}.."
+                          f"{node_z[max(lmm_nodes) - 1]:g} m (this one lies on an FEM-only end stub)")
         return node
 
-    def once(seen: dict[int, int], table: str, i: int, node: int, what: str) -> None:
+    def once(seen: dict[int, str], key: str, node: int, what: str) -> None:
         # two entries at one node would be summed silently by the matrix assembly
         if node in seen:
-            raise ck.fail(f"{table}[{i}].node", node, f"one [[{table}]] entry per node ({table}[{seen[node]}] is at "
-                                                      f"node {node} already): {what}")
-        seen[node] = i
+            raise ck.fail(key, node, f"one entry per station ({seen[node]} is at node {node}, z = "
+                                     f"{node_z[node - 1]:g} m, already): {what}")
+        seen[node] = key.rsplit(".", 1)[0]
 
     points = []
-    point_at: dict[int, int] = {}
+    point_at: dict[int, str] = {}
     for i, p in enumerate(data.get("points", []), 1):
         key = f"points[{i}]"
         t = ck.table("points", p, key)
-        node = check_node(f"{key}.node", t["node"])
-        once(point_at, "points", i, node, "give the mass and inertias of everything at a node in one entry")
+        node = station(key, t)
+        once(point_at, f"{key}.node", node, "give the mass and inertias of everything at a station in one entry")
         given = {k for k in ("mass", "Jd", "Jp") if k in t}
         geom = {k for k in ("outer_diameter", "inner_diameter", "width", "density") if k in t}
         if given and geom:
@@ -688,34 +843,62 @@ def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, lis
             jd = jp / 2 + m * w**2 / 12
             points.append(Point(node, m, jd, jp, t.get("label", "")))
 
-    def bearing(t: dict[str, Any], node: int) -> LinearBearing:
-        return LinearBearing(node, t["kxx"], t["kyy"], t.get("cxx", 0.0), t.get("cyy", 0.0), t.get("label", ""))
-
-    bearings = []
-    bearing_at: dict[int, int] = {}
-    for i, b in enumerate(data.get("bearings", []), 1):
-        t = ck.table("bearings", b, f"bearings[{i}]")
-        bearings.append(bearing(t, check_node(f"bearings[{i}].node", t["node"])))
-        once(bearing_at, "bearings", i, t["node"], "add the stiffnesses and dampings of springs in parallel into one")
-
-    journal = None
+    bearings: list[LinearBearing] = []
+    journals: list[JournalBearing] = []
+    bearing_at: dict[int, str] = {}
+    films = [("bearings", i, b) for i, b in enumerate(data.get("bearings", []), 1)]
     if "journal" in data:
-        t = ck.table("journal", data["journal"], "journal")
-        node = check_node("journal.node", t["node"])
+        films.append(("journal", 0, data["journal"]))
+    for table, i, b in films:
+        key = f"bearings[{i}]" if table == "bearings" else "journal"
+        if not isinstance(b, Mapping):
+            raise ck.fail(key, b, "a table")
+        kind = b.get("model", "linear" if table == "bearings" else "short")
+        allowed_models = ("linear", *FILM_MODELS) if table == "bearings" else FILM_MODELS
+        if kind not in allowed_models:
+            raise ck.fail(f"{key}.model", kind, f"one of {', '.join(repr(k) for k in allowed_models)} ("
+                          + ("'linear': a spring-damper; " if table == "bearings" else "")
+                          + "; ".join(f"{k!r}: {v}" for k, v in FILM_MODELS.items()) + ")")
+        if kind == "linear":
+            t = ck.table("bearings", b, key)
+            node = station(key, t)
+            once(bearing_at, f"{key}.{'node' if 'node' in t else 'z'}", node,
+                 "add the stiffnesses and dampings of springs in parallel into one")
+            bearings.append(_linear_bearing(ck, t, key, node))
+            continue
+        t = ck.table("film", b, key)
+        node = station(key, t)
+        once(bearing_at, f"{key}.{'node' if 'node' in t else 'z'}", node,
+             "one bearing per station (put a film's linear stand-in in its spring table)")
+        _check_clearance(ck, t, key)
         spring = None
         if "spring" in t:
-            spring = bearing(ck.table("journal.spring", t["spring"], "journal.spring"), node)
-        _check_clearance(ck, t)
-        journal = JournalBearing(node, t["diameter"], t["length"], t["clearance"], t["viscosity"], spring)
-        if any(b.node == node for b in bearings):
-            raise ck.fail("journal.node", node, "a node without a linear bearing (put its spring in journal.spring)")
+            st = ck.table("spring", t["spring"], f"{key}.spring")
+            spring = _linear_bearing(ck, st, f"{key}.spring", node)
+        journals.append(JournalBearing(node, t["diameter"], t["length"], t["clearance"], t["viscosity"], spring,
+                                       kind, t.get("label", "")))
+    labels = [j.label for j in journals if j.label]
+    if len(set(labels)) != len(labels):
+        dup = next(x for x in labels if labels.count(x) > 1)
+        raise ck.fail("bearings[*].label", dup, "a different label for each oil-film bearing (they name them)")
 
     unbalances = []
-    unbalance_at: dict[int, int] = {}
+    unbalance_at: dict[int, str] = {}
     for i, u in enumerate(data.get("unbalance", []), 1):
-        t = ck.table("unbalance", u, f"unbalance[{i}]")
-        unbalances.append(Unbalance(check_node(f"unbalance[{i}].node", t["node"]), t["me"], t.get("phase_deg", 0.0)))
-        once(unbalance_at, "unbalance", i, t["node"], "add the unbalances at a node as vectors into one")
+        key = f"unbalance[{i}]"
+        t = ck.table("unbalance", u, key)
+        node = station(key, t)
+        once(unbalance_at, f"{key}.node", node, "add the unbalances at a station as vectors into one")
+        unbalances.append(Unbalance(node, t["me"], t.get("phase_deg", 0.0)))
+
+    loads = []
+    load_at: dict[int, str] = {}
+    for i, ld in enumerate(data.get("loads", []), 1):
+        key = f"loads[{i}]"
+        t = ck.table("loads", ld, key)
+        node = station(key, t)
+        once(load_at, f"{key}.node", node, "add the loads at a station into one")
+        loads.append(StaticLoad(node, t.get("fx", 0.0), t.get("fy", 0.0), t.get("label", "")))
 
     damping = None
     if "damping" in data:
@@ -739,14 +922,99 @@ def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, lis
         sections=tuple(sections),
         points=tuple(points),
         bearings=tuple(bearings),
-        journal=journal,
+        journals=tuple(journals),
         unbalances=tuple(unbalances),
+        loads=tuple(loads),
         damping=damping,
         lmm_shaft_mass=shaft_mass,
         gravity=head.get("gravity", 9.81),
         source=source,
     )
-    return rotor, _implausible(rotor, where)
+    notes = [(n, PlausibilityWarning) for n in _implausible(rotor, where)]
+    notes += [(f"{where}: {j.name}: {n}", ValidityWarning) for j in rotor.journals
+              for n in film_model(j.model).validity(j)]
+    return rotor, notes
+
+
+def _position_tolerance(total_length: float) -> float:
+    """Two positions closer than this (m) are one station: a micrometre per kilometre of shaft, far below any
+    physical feature and far above the round-off of summed section lengths."""
+    return 1e-9 * total_length
+
+
+def _split_at_stations(ck: _Checker, sections: list[Section], entries: list[tuple[str, int, Any]]
+                       ) -> tuple[list[Section], Callable[[int, str], int]]:
+    """Split sections at every station given by ``z`` that is not a section end yet.
+
+    Returns the sections and a function mapping a node number as written (of the unsplit sections) to its new
+    number. A piece of a split section keeps its properties and a share of its FEM elements (at least one).
+    """
+    ends = [0.0]
+    for sec in sections:
+        ends.append(ends[-1] + sec.length)
+    total = ends[-1]
+    tol = _position_tolerance(total)
+    cuts: set[float] = set()
+    for table, i, e in entries:
+        if not isinstance(e, Mapping) or "z" not in e:
+            continue
+        key = f"{table}[{i}].z" if table != "journal" else "journal.z"
+        z = e["z"]
+        if not isinstance(z, _REAL) or isinstance(z, bool) or not math.isfinite(z):
+            raise ck.fail(key, z, f"an axial position (m) on the shaft, 0..{total:g}")
+        if not -tol <= z <= total + tol:
+            raise ck.fail(key, z, f"an axial position on the shaft, 0..{total:g} m (measured from the left end of "
+                                  "the first section): this station is off the shaft")
+        if min(abs(z - x) for x in ends) > tol:
+            cuts.add(float(z))
+    out: list[Section] = []
+    new_of_old = [1]
+    for k, sec in enumerate(sections):
+        inner = sorted(z for z in cuts if ends[k] < z < ends[k + 1])
+        bounds = [ends[k], *inner, ends[k + 1]]
+        for a, b in itertools.pairwise(bounds):
+            share = max(1, round(sec.elements * (b - a) / sec.length)) if inner else sec.elements
+            out.append(dataclasses.replace(sec, length=b - a, elements=share))
+        new_of_old.append(len(out) + 1)
+
+    def renumber(node: int, key: str) -> int:
+        if not 1 <= node <= len(sections) + 1:
+            raise ck.fail(key, node, f"an existing node 1..{len(sections) + 1}")
+        return new_of_old[node - 1]
+
+    return out, renumber
+
+
+def _node_at(z: float, node_z: list[float]) -> int:
+    """The node (1-based) at axial position ``z`` (a section end after :func:`_split_at_stations`)."""
+    k = int(np.argmin([abs(z - x) for x in node_z]))
+    return k + 1
+
+
+def _linear_bearing(ck: _Checker, t: dict[str, Any], key: str, node: int) -> LinearBearing:
+    """A checked :class:`LinearBearing` from its table: constant coefficients, or a table over ``speeds_rpm``."""
+    coef = {k: t.get(k, 0.0) for k in COEFFICIENTS}
+    speeds: tuple[float, ...] = ()
+    if "speeds_rpm" in t:
+        raw = t["speeds_rpm"]
+        if not raw or not all(isinstance(v, _REAL) and not isinstance(v, bool) and math.isfinite(v) and v > 0
+                              for v in raw):
+            raise ck.fail(f"{key}.speeds_rpm", raw, "a non-empty list of speeds > 0 (rev/min)")
+        speeds = tuple(float(v) for v in raw)
+        if any(b <= a for a, b in itertools.pairwise(speeds)):
+            raise ck.fail(f"{key}.speeds_rpm", raw, "strictly increasing speeds (rev/min), one per column of the "
+                                                    "coefficient table")
+        for k, v in coef.items():
+            if isinstance(v, tuple) and len(v) != len(speeds):
+                raise ck.fail(f"{key}.{k}", list(v), f"one value per speed of speeds_rpm ({len(speeds)}), or one "
+                                                     "number for all")
+        # a constant given beside a table holds at every speed
+        coef = {k: v if isinstance(v, tuple) else (v,) * len(speeds) for k, v in coef.items()}
+    else:
+        for k, v in coef.items():
+            if isinstance(v, tuple):
+                raise ck.fail(f"{key}.{k}", list(v), "one number (a list needs speeds_rpm, the speeds it holds at)")
+    return LinearBearing(node=node, label=t.get("label", ""), speeds_rpm=speeds, **coef)
 
 
 def rotor_from_plain(data: dict[str, Any]) -> Rotor:
@@ -774,12 +1042,20 @@ def rotor_from_plain(data: dict[str, Any]) -> Rotor:
         return d
 
     d = build(Rotor, data, "rotor")
-    journal = None
-    if d["journal"] is not None:
-        j = dict(build(JournalBearing, d["journal"], "journal"))
+
+    def linear(b: dict[str, Any], where: str) -> LinearBearing:
+        b = dict(build(LinearBearing, b, where))
+        for k in (*COEFFICIENTS, "speeds_rpm"):  # JSON turns the tables' tuples into lists
+            if isinstance(b[k], list):
+                b[k] = tuple(b[k])
+        return LinearBearing(**b)
+
+    journals = []
+    for i, jd in enumerate(d["journals"], 1):
+        j = dict(build(JournalBearing, jd, f"journals[{i}]"))
         if j["spring"] is not None:
-            j["spring"] = LinearBearing(**build(LinearBearing, j["spring"], "journal.spring"))
-        journal = JournalBearing(**j)
+            j["spring"] = linear(j["spring"], f"journals[{i}].spring")
+        journals.append(JournalBearing(**j))
     damping = None
     if d["damping"] is not None:
         dm = build(Damping, d["damping"], "damping")
@@ -788,11 +1064,11 @@ def rotor_from_plain(data: dict[str, Any]) -> Rotor:
         name=d["name"],
         sections=tuple(Section(**build(Section, s, f"sections[{i}]")) for i, s in enumerate(d["sections"], 1)),
         points=tuple(Point(**build(Point, p, f"points[{i}]")) for i, p in enumerate(d["points"], 1)),
-        bearings=tuple(LinearBearing(**build(LinearBearing, b, f"bearings[{i}]"))
-                       for i, b in enumerate(d["bearings"], 1)),
-        journal=journal,
+        bearings=tuple(linear(b, f"bearings[{i}]") for i, b in enumerate(d["bearings"], 1)),
+        journals=tuple(journals),
         unbalances=tuple(Unbalance(**build(Unbalance, u, f"unbalances[{i}]"))
                          for i, u in enumerate(d["unbalances"], 1)),
+        loads=tuple(StaticLoad(**build(StaticLoad, x, f"loads[{i}]")) for i, x in enumerate(d["loads"], 1)),
         damping=damping,
         lmm_shaft_mass=d["lmm_shaft_mass"],
         gravity=d["gravity"],

@@ -22,6 +22,11 @@ class PlausibilityWarning(RotorlibWarning):
     """
 
 
+class ValidityWarning(RotorlibWarning):
+    """A model is used outside the range where it holds (a short-bearing film at L/D > 0.5): the warning states the
+    expected error; the result is computed as asked."""
+
+
 class RotorFileError(RotorlibError, ValueError):
     """A rotor description (TOML file or dictionary) is malformed."""
 

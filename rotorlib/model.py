@@ -81,14 +81,16 @@ class LinearModel:
         The description it was built from.
     kind : {"lmm", "fem"}
     journal : {"oil", "spring", None}
-        How the journal bearing is represented: ``"oil"`` leaves it out of K and C (the nonlinear force acts
-        there), ``"spring"`` puts its linear stand-in (``journal.spring``) in; None if the rotor has no journal.
+        How the oil-film bearings are represented: ``"oil"`` leaves them out of K and C (their nonlinear forces act
+        there: :attr:`films`), ``"spring"`` puts their linear stand-ins (each film's ``spring``) in; None if the
+        rotor has no oil-film bearing.
     z : ndarray
         Axial position of each model node (m).
     nodes : list of int
         Description node of each model node that is one (None for FEM interior mesh nodes).
     M, K, J, C : ndarray
         Mass, stiffness, gyroscopic-per-unit-spin (``G = Omega J``) and damping (Rayleigh plus bearing dampers).
+        Linear bearings tabulated against speed are not in K and C: :meth:`K_at` and :meth:`C_at` add them.
     alpha, beta : float
         Rayleigh coefficients in ``C``.
     """
@@ -105,6 +107,37 @@ class LinearModel:
     alpha: float = 0.0
     beta: float = 0.0
     _index: dict[int, int] = field(default_factory=dict, repr=False)
+
+    @property
+    def films(self) -> tuple:
+        """The oil-film bearings acting as nonlinear forces (every journal with ``journal="oil"``, else none)."""
+        return self.rotor.journals if self.journal == "oil" else ()
+
+    def film_dofs(self) -> list[tuple[int, int]]:
+        """``(x, y)`` DOF indices of each film of :attr:`films`, in order."""
+        return [self.translation_dofs(j.node) for j in self.films]
+
+    @property
+    def tabulated(self) -> tuple:
+        """The linear bearings whose coefficients depend on speed (added by :meth:`K_at`, :meth:`C_at`)."""
+        return tuple(b for b in self.rotor.bearings if b.tabulated)
+
+    def K_at(self, speed_rpm: float) -> np.ndarray:
+        """Stiffness at a speed: :attr:`K` plus the tabulated bearings' stiffness there."""
+        return self._with_tabulated(self.K, speed_rpm, 0)
+
+    def C_at(self, speed_rpm: float) -> np.ndarray:
+        """Damping at a speed: :attr:`C` plus the tabulated bearings' damping there."""
+        return self._with_tabulated(self.C, speed_rpm, 1)
+
+    def _with_tabulated(self, A: np.ndarray, speed_rpm: float, which: int) -> np.ndarray:
+        if not self.tabulated:
+            return A
+        A = A.copy()
+        for b in self.tabulated:
+            ix, iy = self.translation_dofs(b.node)
+            A[np.ix_([ix, iy], [ix, iy])] += b.coefficients(speed_rpm)[which]
+        return A
 
     @property
     def n_nodes(self) -> int:
@@ -169,6 +202,24 @@ class LinearModel:
         r[2 * self.n_nodes :: 2] = 1.0  # rigid translation along y (every y, no rotation)
         return -self.rotor.gravity * (self.M @ r)
 
+    def static_force(self) -> np.ndarray:
+        """Every constant force (N): the weight (:meth:`gravity_force`) and the static loads of the description.
+
+        Examples
+        --------
+        >>> from rotorlib import load_rotor
+        >>> rig = load_rotor("data/rig.toml")
+        >>> m = build_model(rig, "lmm")
+        >>> bool(np.array_equal(m.static_force(), m.gravity_force()))   # the rig has no other load
+        True
+        """
+        F = self.gravity_force()
+        for ld in self.rotor.loads:
+            ix, iy = self.translation_dofs(ld.node)
+            F[ix] += ld.fx
+            F[iy] += ld.fy
+        return F
+
     def unbalance_force(self) -> tuple[np.ndarray, np.ndarray]:
         """Unbalance force per ``Omega^2``, split into the parts multiplying ``cos(tau)`` and ``sin(tau)``.
 
@@ -230,12 +281,12 @@ def _check_mass(rotor: Rotor, kind: str, Mx: np.ndarray, mesh_nodes: list[int | 
                              f"so the mass matrix is singular: allowed: {allowed}")
 
 
-def _add_bearing(K: np.ndarray, C: np.ndarray, n_nodes: int, k: int, b) -> None:
+def _add_bearing(K: np.ndarray, C: np.ndarray, n_nodes: int, k: int, b, speed_rpm: float | None = None) -> None:
+    """Add a linear bearing's 2x2 stiffness and damping at mesh node ``k`` (a tabulated one at ``speed_rpm``)."""
     ix, iy = 2 * k, 2 * n_nodes + 2 * k
-    K[ix, ix] += b.kxx
-    K[iy, iy] += b.kyy
-    C[ix, ix] += b.cxx
-    C[iy, iy] += b.cyy
+    Kb, Cb = b.coefficients(speed_rpm)
+    K[np.ix_([ix, iy], [ix, iy])] += Kb
+    C[np.ix_([ix, iy], [ix, iy])] += Cb
 
 
 def build_model(rotor: Rotor, model: str = "lmm", journal: str = "oil") -> LinearModel:
@@ -248,9 +299,9 @@ def build_model(rotor: Rotor, model: str = "lmm", journal: str = "oil") -> Linea
     model : {"lmm", "fem"}
         The paper's lumped-mass model or the Timoshenko FEM.
     journal : {"oil", "spring"}
-        ``"oil"``: the journal bearing is left to the nonlinear oil-film force (nothing in K, C). ``"spring"``: its
-        linear stand-in ``[journal.spring]`` is added (the paper's assumption for the natural frequencies and
-        Fig. 10). Ignored for a rotor without a journal.
+        ``"oil"``: every oil-film bearing is left to its nonlinear force (nothing in K, C). ``"spring"``: their
+        linear stand-ins (each film's ``spring``) are added (the paper's assumption for the natural frequencies and
+        Fig. 10). Ignored for a rotor without an oil-film bearing.
 
     Notes
     -----
@@ -285,14 +336,14 @@ def build_model(rotor: Rotor, model: str = "lmm", journal: str = "oil") -> Linea
     J[2 * n:, :2 * n] = -t[:, None] * Px
     C = np.zeros_like(M)
     for b in rotor.bearings:
-        _add_bearing(K, C, n, index[b.node], b)
+        if not b.tabulated:  # a table's coefficients depend on speed: K_at and C_at add them
+            _add_bearing(K, C, n, index[b.node], b)
     jmode: str | None = None
-    if rotor.journal is not None:
+    if rotor.journals:
         jmode = journal
         if journal == "spring":
-            if rotor.journal.spring is None:
-                raise InputError(f"{rotor.name}: journal = 'spring' needs [journal.spring] in the description")
-            _add_bearing(K, C, n, index[rotor.journal.node], rotor.journal.spring)
+            for j in rotor.journals:
+                _add_bearing(K, C, n, index[j.node], _stand_in(rotor, j, "journal = 'spring'"))
     alpha = beta = 0.0
     if rotor.damping is not None:
         alpha, beta = _rayleigh_fit(rotor, model, M, K, C, index, n, jmode)
@@ -307,11 +358,9 @@ def build_model(rotor: Rotor, model: str = "lmm", journal: str = "oil") -> Linea
 def _rayleigh_fit(rotor, model, M, K, C, index, n, jmode) -> tuple[float, float]:
     Kref = K
     if jmode == "oil":
-        if rotor.journal.spring is None:
-            raise InputError(f"{rotor.name}: Rayleigh damping is fitted with the journal as a spring; "
-                             "give [journal.spring] in the description")
         Kref = K.copy()
-        _add_bearing(Kref, np.zeros_like(C), n, index[rotor.journal.node], rotor.journal.spring)
+        for j in rotor.journals:
+            _add_bearing(Kref, np.zeros_like(C), n, index[j.node], _stand_in(rotor, j, "[damping] (Rayleigh fit)"))
     # at rest the planes decouple; number the modes of the x-plane (the same as the y-plane's for isotropic bearings)
     h = 2 * n
     w = undamped_frequencies(M[:h, :h], Kref[:h, :h])
@@ -320,6 +369,18 @@ def _rayleigh_fit(rotor, model, M, K, C, index, n, jmode) -> tuple[float, float]
     if max(m1, m2) > len(w):
         raise InputError(f"{rotor.name}: damping.modes = {rotor.damping.modes}: allowed: modes 1..{len(w)}")
     return rayleigh_coefficients(w[m1 - 1], w[m2 - 1], *rotor.damping.ratios)
+
+
+def _stand_in(rotor: Rotor, journal, use: str):
+    """The linear stand-in of an oil film, refused with what to do if the description gives none."""
+    if journal.spring is None:
+        raise InputError(f"{rotor.name}: {use} takes each oil film's linear stand-in, and {journal.name} has none: "
+                         "allowed: a spring table on that bearing ({kxx, kyy, ...}); analyses that need linear "
+                         "coefficients otherwise linearise the film at its static equilibrium")
+    if journal.spring.tabulated:
+        raise InputError(f"{rotor.name}: {use}: the stand-in of {journal.name} is tabulated against speed: allowed: "
+                         "constant coefficients for a stand-in (it stands for the film at rest)")
+    return journal.spring
 
 
 def undamped_frequencies(M: np.ndarray, K: np.ndarray) -> np.ndarray:

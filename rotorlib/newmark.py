@@ -28,7 +28,7 @@ import numba
 import numpy as np
 
 from . import checks
-from .capone import capone_scalar_jac, sigma_of
+from .bearings.short import capone_scalar_jac, sigma_of
 from .description import Rotor
 from .errors import ContactError, DivergenceError, InputError
 from .model import LinearModel, build_model
@@ -468,7 +468,7 @@ def integrate_batch(
     g_init = np.zeros((n_s, 2))
     f0 = forcing[:, :, 0] + forcing[:, :, 2]  # cos(0) = 1, sin(0) = 0
     if has_journal:
-        from .capone import capone_force  # vectorised form of the same kernel
+        from .bearings.short import capone_force  # vectorised form of the same kernel
 
         e0 = np.hypot(u0[:, jx], u0[:, jy])
         if np.any(e0 >= 1):  # the film force is not defined there (a start past the limit stops at step 1)

@@ -11,7 +11,7 @@ import numba
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from .capone import capone_scalar, sigma_of
+from .bearings.short import capone_scalar, sigma_of
 from .description import Rotor
 from .errors import ContactError, DivergenceError
 from .model import LinearModel, build_model

@@ -57,8 +57,8 @@ import numba
 import numpy as np
 
 from . import checks
+from .bearings.short import capone_force, sigma_of
 from .cache import atomic_save_npz, cache_path, enabled, input_key, read_entry, source_key, write_entry
-from .capone import capone_force, sigma_of
 from .description import Rotor
 from .errors import ContactError, DivergenceError, InputError
 from .model import LinearModel, build_model

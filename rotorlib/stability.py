@@ -4,7 +4,7 @@ and the classic stability chart of a rigid rotor on two short bearings.
 Linearised film
 ---------------
 About the static equilibrium (:func:`rotorlib.statics.static_equilibrium`) Capone's film force is, to first order,
-``F ~ F0 - K dq - C dq/dt`` with (:func:`rotorlib.capone.linear_coefficients`)
+``F ~ F0 - K dq - C dq/dt`` with (:func:`rotorlib.bearings.short.linear_coefficients`)
 
 ``K = (sigma / c) k``  and  ``C = (sigma / (c omega)) c~``,
 
@@ -48,8 +48,8 @@ import numpy as np
 from scipy.optimize import brentq
 
 from . import checks
+from .bearings.short import _ocvirk_load, linear_coefficients, ocvirk_equilibrium, sigma_of
 from .cache import memoize
-from .capone import _ocvirk_load, linear_coefficients, ocvirk_equilibrium, sigma_of
 from .description import JournalBearing, Point, Rotor, Section
 from .errors import InputError
 from .modal import ModalResult, eigen, modal
@@ -162,7 +162,8 @@ class BearingCoefficients:
     sommerfeld : ndarray
         Short-bearing load number ``sigma / W`` (= ``1 / |f|``).
     k, c : ndarray
-        ``(n, 2, 2)`` dimensionless stiffness and damping over sigma (:func:`rotorlib.capone.linear_coefficients`):
+        ``(n, 2, 2)`` dimensionless stiffness and damping over sigma
+        (:func:`rotorlib.bearings.short.linear_coefficients`):
         rows force (x, y), columns displacement (velocity) (x, y).
     K, C : ndarray
         ``(n, 2, 2)`` the same in N/m and N s/m: ``K = (sigma / c) k``, ``C = (sigma / (c omega)) c``.
@@ -649,7 +650,7 @@ class RigidChart:
 def rigid_rotor_threshold(eccentricity: float, speed_bar_max: float = 1e4) -> tuple[float, float]:
     """Threshold ``omega_th sqrt(c / g)`` and whirl ratio of a rigid rotor on short bearings at an eccentricity.
 
-    The coefficients are capone's (:func:`rotorlib.capone.linear_coefficients` at Ocvirk's equilibrium of that
+    The coefficients are capone's (:func:`rotorlib.bearings.short.linear_coefficients` at Ocvirk's equilibrium of that
     eccentricity), over the load; the threshold is the root in ``omega_bar`` of the largest real part of the
     eigenvalues of ``omega_bar^2 p^2 + c p + k = 0`` (:func:`rotorlib.modal.eigen`), bracketed on a geometric grid
     up to ``speed_bar_max``. Returns ``(inf, nan)`` if the rotor is stable up to there.

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import checks
-from .capone import capone_jacobian, ocvirk_equilibrium, sigma_of
+from .bearings.short import capone_jacobian, ocvirk_equilibrium, sigma_of
 from .description import Rotor
 from .errors import ContactError, InputError
 from .model import LinearModel, build_model

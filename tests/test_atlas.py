@@ -107,7 +107,7 @@ def test_grid_axes_chunks_and_keys(rig, tmp_path):
     assert other.folder.parent == rl.paths.CACHE / "atlas" and other.folder.name == other.key[:16]
     # a change to the classifier's or the solver's code changes every chunk key (their verdicts and numbers are in
     # the chunk files), not the study's (its folder stays)
-    for module in ("regimes", "capone"):
+    for module in ("regimes", "bearings.short"):
         with pytest.MonkeyPatch.context() as mp:
             mp.setattr(cache, "_module_code", lambda m, module=module, real=cache._module_code:
                        real(m) + ("edited" if m == module else ""))
@@ -443,7 +443,8 @@ def test_a_change_to_the_numerics_recomputes_the_atlas_in_its_folder(rig, tmp_pa
     code = old.dataset().attrs["code"]
     assert code == cache.source_key("rotorlib.atlas")
     with monkeypatch.context() as mp:
-        mp.setattr(cache, "_module_code", lambda m, real=cache._module_code: real(m) + ("#" if m == "capone" else ""))
+        mp.setattr(cache, "_module_code",
+                   lambda m, real=cache._module_code: real(m) + ("#" if m == "bearings.short" else ""))
         new = study()
         assert new.folder == old.folder and new.missing() == new.chunks
         assert sorted(new.run(scheduler="synchronous").computed) == sorted(c.key for c in new.chunks)

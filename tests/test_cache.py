@@ -205,7 +205,7 @@ def test_no_flipped_byte_of_an_entry_returns_another_result(rig, tmp_path):
 
 # ----------------------------------------------------------------------------------------------------- code
 def test_keys_cover_the_numerics_they_depend_on_and_not_the_plots():
-    numerics = {"capone", "newmark", "model", "lmm", "fem", "description", "statics"}
+    numerics = {"bearings.short", "newmark", "model", "lmm", "fem", "description", "statics"}
     for root, own in (("rotorlib.sweeps", {"sweeps", "modal", "regimes", "signal"}),
                       ("rotorlib.runup", {"runup", "sweeps"}),
                       ("rotorlib.atlas", {"atlas", "sweeps", "regimes", "landmarks"}),
@@ -214,7 +214,7 @@ def test_keys_cover_the_numerics_they_depend_on_and_not_the_plots():
         mods = set(cache.source_modules(root))
         assert numerics | own <= mods, (root, sorted(numerics | own - mods))
         assert not {m for m in mods if m.startswith("plots") or m == "explorer"}, root
-    assert {"capone", "modal", "statics", "stability"} <= set(cache.source_modules("rotorlib.stability"))
+    assert {"bearings.short", "modal", "statics", "stability"} <= set(cache.source_modules("rotorlib.stability"))
     assert "newmark" not in cache.source_modules("rotorlib.stability")  # the linear analysis does not integrate
     # the keys in use are those: a sweep's inputs hold the key of its module's code
     assert sweep(rl.load_rotor("data/rig.toml"), [3000.0], **TINY, cache=False).inputs["code"] == \
@@ -224,12 +224,12 @@ def test_keys_cover_the_numerics_they_depend_on_and_not_the_plots():
 def test_the_key_reads_the_code_not_its_documentation(monkeypatch):
     # the sources as read at import, edited: a docstring and a comment (same key), a plotting module's code (same
     # sweep key), the numerics (sigma doubled: another key)
-    capone = cache._SOURCES["capone"].decode()
+    capone = cache._SOURCES["bearings.short"].decode()
     assert "def sigma_of(" in capone
     edits = [
-        ("capone", capone.replace('"""', '"""An edited docstring. ', 1) + "\n# a comment\n", False),
+        ("bearings.short", capone.replace('"""', '"""An edited docstring. ', 1) + "\n# a comment\n", False),
         ("plots", cache._SOURCES["plots"].decode() + "\nEDITED_PLOT = 1\n", False),
-        ("capone", capone.replace("def sigma_of(", "def _sigma_once(") + "\n\ndef sigma_of(*args):\n"
+        ("bearings.short", capone.replace("def sigma_of(", "def _sigma_once(") + "\n\ndef sigma_of(*args):\n"
          "    return 2 * _sigma_once(*args)\n", True),
     ]
     base = cache.source_key("sweeps")
@@ -260,7 +260,7 @@ def test_a_change_to_the_numerics_recomputes_every_cached_kind(rig, cache_dir, m
     kinds = ("sweeps", "regimes", "growth_rates", "threshold_speed", "stability_map", "runup")
     assert [len(_files(cache_dir / k)) for k in kinds] == [1] * len(kinds)
     with monkeypatch.context() as mp:
-        _edit(mp, "capone")  # e.g. sigma_of doubled: everything here depends on the film force
+        _edit(mp, "bearings.short")  # e.g. sigma_of doubled: everything here depends on the film force
         s2 = sweep(rig, SPEEDS, **TINY)
         assert not s2.from_cache and s2.inputs["code"] != s.inputs["code"]
         s2.regimes()

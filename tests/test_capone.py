@@ -1,4 +1,4 @@
-"""Tests of rotorlib.capone: Capone's short-bearing oil-film force (paper Eqs. (6)-(12)).
+"""Tests of rotorlib.bearings.short: Capone's short-bearing oil-film force (paper Eqs. (6)-(12)).
 
 The references here are independent of the module: Ocvirk's closed-form static force, a numerical
 quadrature of the short-bearing pi-film pressure written below from the Reynolds equation, central
@@ -24,7 +24,7 @@ import numpy as np
 import pytest
 from scipy import integrate
 
-from rotorlib.capone import (
+from rotorlib.bearings.short import (
     capone_force,
     capone_jacobian,
     capone_scalar,

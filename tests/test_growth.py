@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from rotorlib import build_model, capone_jacobian, load_rotor, modal, static_equilibrium, sweep
-from rotorlib.capone import sigma_of
+from rotorlib.bearings.short import sigma_of
 from rotorlib.errors import InputError
 from rotorlib.growth import DECAYING, crossings, decay_ratio, growing_categories, growth_rates, mode_growth_rates
 from rotorlib.plots import example_sweep

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import rotorlib as rl
-from rotorlib.capone import capone_force, sigma_of
+from rotorlib.bearings.short import capone_force, sigma_of
 from rotorlib.errors import InputError
 from rotorlib.statics import equilibrium_locus, static_equilibrium
 

@@ -76,9 +76,9 @@ import numba
 import numpy as np
 from scipy.optimize import brentq
 
-from . import checks
-from .description import JournalBearing
-from .errors import ContactError, InputError
+from .. import checks
+from ..errors import ContactError, InputError
+from .base import FilmModel
 
 __all__ = [
     "capone_force",
@@ -467,8 +467,8 @@ def sigma(
     return viscosity * omega * (diameter / 2) * length**3 / (4 * clearance**2)
 
 
-def sigma_of(journal: JournalBearing, omega: float) -> float:
-    """:func:`sigma` of a :class:`~rotorlib.description.JournalBearing` at ``omega`` (rad/s).
+def sigma_of(journal, omega: float) -> float:
+    """:func:`sigma` of a :class:`~rotorlib.description.JournalBearing` (its geometry and oil) at ``omega`` (rad/s).
 
     Examples
     --------
@@ -552,3 +552,47 @@ def ocvirk_equilibrium(
     phi = math.atan2(_PI * math.sqrt((1.0 - e) * (1.0 + e)), 4.0 * e)
     psi = load_angle + phi
     return e * math.cos(psi), e * math.sin(psi)
+
+
+class ShortBearing(FilmModel):
+    """Capone's short-bearing film (the paper's, Eqs. (6)-(12)): the first member of the bearing contract.
+
+    Exact as L/D goes to 0; :meth:`validity` warns above L/D = 0.5.
+
+    Examples
+    --------
+    >>> m = ShortBearing()
+    >>> k, c = m.coefficients(0.0, 0.0)
+    >>> (k / np.pi).round(12).tolist()
+    [[0.0, 1.0], [-1.0, 0.0]]
+    """
+
+    name = "short"
+    summary = "Capone's short-bearing oil film (Ocvirk with a dynamic pi film; the paper's Eqs. (6)-(12))"
+    kernel_id = 0
+
+    def force(self, x, y, dx, dy):
+        return capone_force(x, y, dx, dy)
+
+    def jacobian(self, x, y, dx, dy):
+        return capone_jacobian(x, y, dx, dy)
+
+    def scale(self, journal, omega: float) -> float:
+        return sigma_of(journal, omega)
+
+    def equilibrium_guess(self, load_over_sigma: float, load_angle: float) -> tuple[float, float]:
+        return ocvirk_equilibrium(load_over_sigma, load_angle)
+
+    def validity(self, journal) -> list[str]:
+        ratio = journal.length / journal.diameter
+        if ratio <= SHORT_BEARING_LD_LIMIT:
+            return []
+        return [f"L/D = {ratio:.3g} is above {SHORT_BEARING_LD_LIMIT}, where the short-bearing film (model = "
+                f"'short') is a fair approximation: measured against Lund & Thomsen's finite-length tables at "
+                f"L/D = 0.5 its stiffness and damping terms are 2-80 % off and the rigid-rotor threshold 3-13 % too "
+                "high (issue #14's survey), and the error grows with L/D; the results are computed as asked"]
+
+
+# Capone's film is the short-bearing (Ocvirk) solution: it neglects the circumferential pressure flow, a fair
+# approximation up to about L/D = 0.5 (the rig's bearing has 0.4)
+SHORT_BEARING_LD_LIMIT = 0.5
