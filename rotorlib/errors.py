@@ -53,6 +53,8 @@ class ContactError(RotorlibError):
         Film thickness ``(1 - e/c) c`` then (m; None when the clearance is not known).
     node : int or None
         The bearing's node (description numbering), if known.
+    bearing : str or None
+        The bearing's label, if it has one (a rotor with several oil films names the one that touched).
     limit : float
         The eccentricity ratio counted as contact (1: the wall itself).
     newton : bool
@@ -70,7 +72,7 @@ class ContactError(RotorlibError):
 
     def __init__(self, eccentricity: float, speed_rpm: float | None = None, time_s: float | None = None, *,
                  clearance_m: float | None = None, node: int | None = None, limit: float = 1.0,
-                 newton: bool = False):
+                 newton: bool = False, bearing: str | None = None):
         self.eccentricity = float(eccentricity)
         self.speed_rpm = None if speed_rpm is None else float(speed_rpm)
         self.time_s = None if time_s is None else float(time_s)
@@ -78,13 +80,15 @@ class ContactError(RotorlibError):
         self.node = None if node is None else int(node)
         self.limit = float(limit)
         self.newton = bool(newton)
+        self.bearing = bearing or None
         where = ""
         if self.speed_rpm is not None:
             where += f" at {self.speed_rpm:.6g} rev/min"
         if self.time_s is not None:
             where += f", t = {self.time_s:.6g} s"
         if self.node is not None:
-            where += f", bearing at node {self.node}"
+            named = f" {self.bearing}" if self.bearing else ""
+            where += f", bearing{named} at node {self.node}"
 
         def film(e: float) -> str:  # "0.9 um (e/c = 0.997)"; the ratio alone without a clearance
             ratio = f"e/c = {e:.6g}"

@@ -28,35 +28,22 @@ import numba
 import numpy as np
 
 from . import checks
-from .bearings.short import capone_scalar_jac, sigma_of
+from .bearings import film_model
 from .description import Rotor
 from .errors import ContactError, DivergenceError, InputError
+from .filmstep import (
+    CONTACT_ECCENTRICITY,
+    NEWTON_MAXITER,
+    STATUS_CONTACT,
+    STATUS_NEWTON,
+    STATUS_NONFINITE,
+    STATUS_OK,
+    films_step_fast,
+    wall_limit,
+)
 from .model import LinearModel, build_model
 
 __all__ = ["CONTACT_ECCENTRICITY", "BatchResult", "NewmarkScheme", "TimeResult", "integrate", "integrate_batch"]
-
-STATUS_OK, STATUS_CONTACT, STATUS_NEWTON, STATUS_NONFINITE = 0, 1, 2, 3
-# Newton stops when its step on the journal position is below this (units of c); convergence is quadratic, so the
-# error left after that step is of order its square: at round-off level.
-NEWTON_TOL = 1e-10
-NEWTON_MAXITER = 50
-# The default contact limit of every integration (newmark, sweeps, runup, atlas, and the explorer and convergence
-# studies through them): the journal touches the wall when its film is thinner than 1 % of the clearance, 3 um on
-# the rig (c = 300 um). The film model never lets the journal reach e/c = 1 by itself, so with the wall as the only
-# limit a run went on at films of a micrometre or less (issue #13: 0.1 kg m at 6,000 rev/min, e/c 0.997, 0.9 um).
-# Measured maxima of e/c over whole runs (the transient too) from the static equilibrium, 200 discarded + 100
-# recorded revolutions at 128 steps per revolution, 600-16,000 rev/min every 50 and every 5-10 around the peaks:
-#   rig, loading condition 1: 0.9506 at 1,695 rev/min (the first critical speed); condition 2: 0.9390 at 6,290;
-#   FEM: 0.9508 at 1,540 (condition 1), 0.9400 at 5,780 (condition 2);
-#   Case 2 (data/case2_muszynska.toml, 600-12,000): 0.694 at 1,400; without unbalance, kicked by 0.01 c: 0.593.
-# The notebooks' other runs stay below that too: 2,000 discarded revolutions 0.9504; 32-1,024 steps per revolution
-# 0.9504; the run-ups of notebook 10 (600-16,000-600 rev/min at 50 and 200 rev/min/s, every step) 0.9502; the
-# rigid-rotor and unbalance-free whip runs of notebook 09 0.70 and 0.94; the atlas of notebook 11 at up to three
-# times the unbalance 0.970 (phase 0, 1,700 rev/min). The paper's largest, 0.951, is a 14.8 um film on the rig: the
-# limit leaves it a margin of 0.039 c (its film five times the limit's), the atlas's 0.970 one of 0.020 c (9 um),
-# while a film of 1 um (e/c = 0.9967) is contact.
-CONTACT_ECCENTRICITY = 0.99
-
 
 @dataclass(frozen=True)
 class NewmarkScheme:
@@ -87,92 +74,18 @@ class NewmarkScheme:
         return 0.5 + self.gamma
 
 
-@numba.njit(cache=True)
-def _journal_newton(zl0, zl1, q00, q01, q10, q11, h0, h1, a1, z0, z1):
-    """Solve ``z = z_lin + Q_b f(z, a1 z + h)`` for the journal position, starting from ``(z0, z1)``.
-
-    Newton's method with the analytic Jacobian. Iterates stay inside the bearing (a step that would leave it is
-    shortened: the root lies inside) and a step that increases the residual is halved, which keeps the iteration
-    robust where the film force grows steeply near the wall. Returns position, force, iterations and status.
-    """
-    fx = fy = 0.0
-    o0 = o1 = s0 = s1 = 0.0
-    r_old = np.inf
-    lam = 1.0
-    for it in range(1, NEWTON_MAXITER + 1):
-        fx, fy, j00, j01, j02, j03, j10, j11, j12, j13 = capone_scalar_jac(z0, z1, a1 * z0 + h0, a1 * z1 + h1)
-        r0 = z0 - zl0 - (q00 * fx + q01 * fy)
-        r1 = z1 - zl1 - (q10 * fx + q11 * fy)
-        rn = abs(r0) + abs(r1)
-        if not math.isfinite(rn):
-            return z0, z1, fx, fy, it, STATUS_NONFINITE
-        if rn > r_old and rn > NEWTON_TOL and lam > 1e-6:  # the last step overshot: go back, take half of it
-            lam *= 0.5
-            z0, z1 = o0 - lam * s0, o1 - lam * s1
-            continue
-        # d f / d z = J_pos + a1 J_vel (the velocity follows the position through Eq. (18))
-        d00 = j00 + a1 * j02
-        d01 = j01 + a1 * j03
-        d10 = j10 + a1 * j12
-        d11 = j11 + a1 * j13
-        m00 = 1.0 - (q00 * d00 + q01 * d10)
-        m01 = -(q00 * d01 + q01 * d11)
-        m10 = -(q10 * d00 + q11 * d10)
-        m11 = 1.0 - (q10 * d01 + q11 * d11)
-        det = m00 * m11 - m01 * m10
-        s0 = (m11 * r0 - m01 * r1) / det
-        s1 = (m00 * r1 - m10 * r0) / det
-        if abs(s0) + abs(s1) < NEWTON_TOL:
-            # converged: the force at z stands for the force at z - s (they differ by J s, at round-off level)
-            return z0 - s0, z1 - s1, fx, fy, it, STATUS_OK
-        o0, o1, r_old = z0, z1, rn
-        lam = 1.0
-        n0, n1 = z0 - s0, z1 - s1
-        while n0 * n0 + n1 * n1 >= 1.0 and lam > 1e-12:
-            lam *= 0.5
-            n0, n1 = z0 - lam * s0, z1 - lam * s1
-        z0, z1 = n0, n1
-    return z0, z1, fx, fy, NEWTON_MAXITER, STATUS_NEWTON
-
-
-@numba.njit(cache=True)
-def _contact_flag(flag, e2, e_contact, e_wall):
-    """The status of a journal step whose Newton iteration ended with ``flag`` at ``e2 = (e/c)^2``.
-
-    A converged step at or past the contact limit is contact; so is a Newton failure with its iterate at or past
-    ``e_wall`` (:func:`_wall_limit`): that close to the wall the film force grows as ``(1 - (e/c)^2)^-2`` (Eq. (8))
-    and its stiffness faster still; a shorter step may converge, but only to a film thinner than the limit (1 kg m
-    at 6,000 rev/min on the rig: Newton fails at e/c 0.998 with 128 steps per revolution, 512 steps converge at
-    0.9986, a 0.4 um film), so the failure says that the journal reached the wall.
-    """
-    if flag == STATUS_OK and e2 >= e_contact * e_contact:
-        return STATUS_CONTACT
-    if flag == STATUS_NEWTON and e2 >= e_wall * e_wall:
-        return STATUS_CONTACT
-    return flag
-
-
-def _wall_limit(contact_eccentricity: float) -> float:
-    """The e/c past which a Newton failure counts as contact: a film under twice the contact film (0.98 by default).
-
-    The contact film is that of the limit, or of the default if the limit is higher. Twice it, because a failed
-    iterate lags the journal: at 64 steps per revolution 1 kg m at 6,000 rev/min on the rig fails at e/c 0.9885, at
-    128 steps at 0.998 (a 0.6 um film); the paper's runs never come above 0.951, so no genuine divergence of theirs
-    is taken for contact.
-    """
-    return 1.0 - 2.0 * (1.0 - min(float(contact_eccentricity), CONTACT_ECCENTRICITY))
-
-
 @numba.njit(cache=True, parallel=True, fastmath={"reassoc", "contract"})
-def _kernel(P, wc, ws, wg, Q, state0, g_init, dtau, coef, n_steps, n_skip, rec_idx, has_journal, jx, jy,
-            e_contact, e_wall, out_u, out_v, status, fail_step, fail_value, newton_total):
+def _kernel(P, wc, ws, wg, Q, state0, g_init, dtau, coef, n_steps, n_skip, rec_idx, fdofs, rho, kinds,
+            e_contact, e_wall, out_u, out_v, status, fail_step, fail_value, fail_film, newton_total):
     """Integrate every speed s of the batch from state0[s] = [u, u', u''] at tau = 0 (dimensionless).
 
-    ``P[s] = [P_u, P_v, P_a]`` (module docstring); coef = (a0, ..., a5) of Eqs. (17)-(18). Steps n_skip ..
-    n_steps are recorded (u and u' at rec_idx), so that sample 0 falls on a revolution boundary; u' only if
-    ``out_v`` has room for it (an ``out_v`` with 0 samples records none). Contact stops a speed as
-    :func:`_contact_flag` says. The outputs need no filling beforehand: the rows a failed speed did not reach are
-    set to NaN here (so the first touch of a large output is parallel).
+    ``P[s] = [P_u, P_v, P_a]`` (module docstring); coef = (a0, ..., a5) of Eqs. (17)-(18). The films (``fdofs``,
+    ``rho``, ``kinds``; none for a linear rotor) enter through :func:`rotorlib.filmstep.films_step_fast`, with
+    ``Q[s]`` their influence columns. Steps n_skip .. n_steps are recorded (u and u' at rec_idx), so that sample 0
+    falls on a revolution boundary; u' only if ``out_v`` has room for it (an ``out_v`` with 0 samples records
+    none). Contact stops a speed as :func:`rotorlib.filmstep._contact_flag` says, ``fail_film`` naming the film.
+    The outputs need no filling beforehand: the rows a failed speed did not reach are set to NaN here (so the first
+    touch of a large output is parallel).
     """
     n_speeds = P.shape[0]
     n = P.shape[1]
@@ -180,20 +93,22 @@ def _kernel(P, wc, ws, wg, Q, state0, g_init, dtau, coef, n_steps, n_skip, rec_i
     use_acc = a5 != 0.0  # with gamma = 0 (a5 = 0) the step needs no acceleration: two matrix products, not three
     n_out = rec_idx.shape[0]
     rec_v = out_v.shape[1] > 0
+    m = kinds.shape[0]
+    k2 = 2 * m
     for s in numba.prange(n_speeds):
         st = state0[s].copy()
         un = np.empty(n)
-        g0 = g_init[s, 0]
-        g1 = g_init[s, 1]
-        p0 = g0  # force at the step before (for the predictor)
-        p1 = g1
+        g = g_init[s].copy()
+        gp = g_init[s].copy()  # force at the step before (for the predictor)
+        work = np.empty((k2, 10 + 2 * k2))
         total = 0
         status[s] = STATUS_OK
+        fail_film[s] = -1
         if n_skip == 0:
-            for m in range(n_out):
-                out_u[s, 0, m] = st[rec_idx[m]]
+            for mm in range(n_out):
+                out_u[s, 0, mm] = st[rec_idx[mm]]
                 if rec_v:
-                    out_v[s, 0, m] = st[n + rec_idx[m]]
+                    out_v[s, 0, mm] = st[n + rec_idx[mm]]
         c_old = 1.0
         s_old = 0.0
         for k in range(1, n_steps + 1):
@@ -206,43 +121,27 @@ def _kernel(P, wc, ws, wg, Q, state0, g_init, dtau, coef, n_steps, n_skip, rec_i
             s_old = s_t
             for i in range(n):
                 acc = wc[s, i] * cc + ws[s, i] * ss + (1.0 + a3) * wg[s, i]
-                acc += a3 * (Q[s, i, 0] * g0 + Q[s, i, 1] * g1)
+                if m == 1:
+                    acc += a3 * (Q[s, i, 0] * g[0] + Q[s, i, 1] * g[1])
+                else:
+                    for c in range(k2):
+                        acc += a3 * Q[s, i, c] * g[c]
                 for j in range(2 * n):
                     acc += P[s, i, j] * st[j]
                 if use_acc:
                     for j in range(n):
                         acc += P[s, i, 2 * n + j] * st[2 * n + j]
                 un[i] = acc
-            if has_journal:
-                h0 = -a1 * st[jx] - a4 * st[n + jx] - a5 * st[2 * n + jx]
-                h1 = -a1 * st[jy] - a4 * st[n + jy] - a5 * st[2 * n + jy]
-                # start: the linear part plus the force extrapolated from the last two steps; where that lands
-                # outside the bearing (steep film near the wall), the position carried on by its velocity
-                e0 = 2.0 * g0 - p0
-                e1 = 2.0 * g1 - p1
-                p0 = g0
-                p1 = g1
-                z0 = un[jx] + Q[s, jx, 0] * e0 + Q[s, jx, 1] * e1
-                z1 = un[jy] + Q[s, jy, 0] * e0 + Q[s, jy, 1] * e1
-                if z0 * z0 + z1 * z1 >= 0.99:
-                    z0 = st[jx] + dtau * st[n + jx]
-                    z1 = st[jy] + dtau * st[n + jy]
-                    ez = z0 * z0 + z1 * z1
-                    if ez >= 0.999:
-                        z0 *= 0.999 / math.sqrt(ez)
-                        z1 *= 0.999 / math.sqrt(ez)
-                z0, z1, g0, g1, it, flag = _journal_newton(
-                    un[jx], un[jy], Q[s, jx, 0], Q[s, jx, 1], Q[s, jy, 0], Q[s, jy, 1], h0, h1, a1, z0, z1
-                )
+            if m > 0:
+                flag, film, e, it = films_step_fast(un, Q[s], st[:n], st[n:2 * n], st[2 * n:], fdofs, rho, kinds,
+                                                    a1, a4, a5, 1.0, a1, dtau, g, gp, e_contact, e_wall, work)
                 total += it
-                flag = _contact_flag(flag, z0 * z0 + z1 * z1, e_contact, e_wall)
                 if flag != STATUS_OK:
                     status[s] = flag
                     fail_step[s] = k
-                    fail_value[s] = math.sqrt(z0 * z0 + z1 * z1)
+                    fail_value[s] = e
+                    fail_film[s] = film
                     break
-                for i in range(n):
-                    un[i] += Q[s, i, 0] * g0 + Q[s, i, 1] * g1
             finite = True
             for i in range(n):
                 du = un[i] - st[i]
@@ -260,16 +159,16 @@ def _kernel(P, wc, ws, wg, Q, state0, g_init, dtau, coef, n_steps, n_skip, rec_i
                 break
             if k >= n_skip:
                 r = k - n_skip
-                for m in range(n_out):
-                    out_u[s, r, m] = st[rec_idx[m]]
+                for mm in range(n_out):
+                    out_u[s, r, mm] = st[rec_idx[mm]]
                     if rec_v:
-                        out_v[s, r, m] = st[n + rec_idx[m]]
+                        out_v[s, r, mm] = st[n + rec_idx[mm]]
         if status[s] != STATUS_OK:  # the samples from the failed step on were never written
             for r in range(max(fail_step[s] - n_skip, 0), out_u.shape[1]):
-                for m in range(n_out):
-                    out_u[s, r, m] = np.nan
+                for mm in range(n_out):
+                    out_u[s, r, mm] = np.nan
                     if rec_v:
-                        out_v[s, r, m] = np.nan
+                        out_v[s, r, mm] = np.nan
         newton_total[s] = total
 
 
@@ -296,9 +195,13 @@ class BatchResult:
     contact_eccentricity : float
         The contact limit the run used.
     clearance_m : float or None
-        The journal's radial clearance (None without an oil-film journal).
+        The reference clearance ``c_ref`` of the dimensionless integration: the first oil film's (None without one).
     node : int or None
-        The journal's node.
+        The node of a rotor's only oil film (None with none or several: :attr:`film_nodes` has them all).
+    fail_film : ndarray of int
+        Index (into :attr:`film_names`) of the film that touched or failed, -1 where none did.
+    film_names, film_nodes, film_clearances_m : tuple
+        Each oil film's name, node and radial clearance (m), in the rotor's order.
     """
 
     speeds_rpm: np.ndarray
@@ -313,17 +216,25 @@ class BatchResult:
     contact_eccentricity: float = CONTACT_ECCENTRICITY
     clearance_m: float | None = None
     node: int | None = None
+    fail_film: np.ndarray | None = None
+    film_names: tuple[str, ...] = ()
+    film_nodes: tuple[int, ...] = ()
+    film_clearances_m: tuple[float, ...] = ()
 
     def error(self, i: int) -> Exception | None:
         """The exception speed ``i`` would have raised alone (None if it ran to the end)."""
         st, spd = int(self.status[i]), float(self.speeds_rpm[i])
         if st == STATUS_OK:
             return None
+        j = int(self.fail_film[i]) if self.fail_film is not None else -1
+        film = f"film {self.film_names[j]}" if j >= 0 and len(self.film_names) > 1 else "the journal"
         if st == STATUS_CONTACT:
             return _contact_error(float(self.fail_value[i]), spd, float(self.fail_time_s[i]),
-                                 self.contact_eccentricity, self.clearance_m, self.node)
+                                  self.contact_eccentricity, self.film_clearances_m[j] if j >= 0 else None,
+                                  self.film_nodes[j] if j >= 0 else None,
+                                  self.film_names[j] if j >= 0 and len(self.film_names) > 1 else None)
         if st == STATUS_NEWTON:
-            detail = (f"Newton iteration on the journal did not converge in {NEWTON_MAXITER} iterations at "
+            detail = (f"Newton iteration on {film} did not converge in {NEWTON_MAXITER} iterations at "
                       f"eccentricity ratio {self.fail_value[i]:.4g} (the film is too steep there for this step: "
                       "more steps per revolution may help)")
         else:
@@ -332,15 +243,16 @@ class BatchResult:
 
 
 def _contact_error(e: float, speed_rpm: float, time_s: float, contact_eccentricity: float,
-                   clearance_m: float | None, node: int | None) -> ContactError:
+                   clearance_m: float | None, node: int | None, bearing: str | None = None) -> ContactError:
     """The :class:`ContactError` of a run stopped with status contact at eccentricity ratio ``e``.
 
     A converged step stops at ``e >= contact_eccentricity``; a contact below that limit can only be a Newton
-    failure next to the wall (:func:`_contact_flag`), reported against the limit it passed.
+    failure next to the wall (:func:`rotorlib.filmstep._contact_flag`), reported against the limit it passed.
     """
     newton = e < contact_eccentricity
-    limit = _wall_limit(contact_eccentricity) if newton else contact_eccentricity
-    return ContactError(e, speed_rpm, time_s, clearance_m=clearance_m, node=node, limit=limit, newton=newton)
+    limit = wall_limit(contact_eccentricity) if newton else contact_eccentricity
+    return ContactError(e, speed_rpm, time_s, clearance_m=clearance_m, node=node, limit=limit, newton=newton,
+                        bearing=bearing)
 
 
 def _coefficients(scheme: NewmarkScheme, dtau: float) -> np.ndarray:
@@ -416,7 +328,6 @@ def integrate_batch(
     speeds = np.atleast_1d(np.asarray(speeds_rpm, dtype=float))
     _check_common(speeds, steps_per_rev, revolutions, discard)
     scheme = scheme or NewmarkScheme()
-    rotor = model.rotor
     dofs = tuple(dofs) if dofs is not None else _default_dofs(model)
     rec_idx = np.array([model.dof(d) for d in dofs], dtype=np.int64)
     n = model.n_dof
@@ -428,18 +339,24 @@ def integrate_batch(
     coef = _coefficients(scheme, dtau)
     a0, a1, a2, a3, a4, a5 = coef
 
-    has_journal = model.journal == "oil"
-    c = rotor.journal.clearance if has_journal else 1.0
+    films = model.films
+    m_f = len(films)
+    c = films[0].clearance if films else 1.0  # the reference clearance: u = q / c
     omega = speeds * np.pi / 30
     Fc, Fs = model.unbalance_force()
-    Fg = model.gravity_force()
-    M, K, J, C = model.M, model.K, model.J, model.C
+    Fg = model.static_force()
+    M, J = model.M, model.J
     Mp = omega[:, None, None] ** 2 * M[None]
-    Cp = omega[:, None, None] * (omega[:, None, None] * J[None] + C[None])
-    Kstar = a0 * Mp + a1 * Cp + K[None]
+    if model.tabulated:  # linear bearings tabulated against speed: their coefficients at each speed
+        K = np.stack([model.K_at(sp) for sp in speeds])
+        Cp = omega[:, None, None] * (omega[:, None, None] * J[None] + np.stack([model.C_at(sp) for sp in speeds]))
+    else:
+        K = model.K[None]
+        Cp = omega[:, None, None] * (omega[:, None, None] * J[None] + model.C[None])
+    Kstar = a0 * Mp + a1 * Cp + K
     # Eq. (22) with M' u''_n replaced by the equation of motion at step n (it holds exactly after each step):
     # F* = F'_{n+1} + a3 F'_n + (a0 M' + a1 C' - a3 K) u + (a2 M' + (a4 - a3) C') u' + a5 C' u''
-    rhs = np.concatenate([a0 * Mp + a1 * Cp - a3 * K[None], a2 * Mp + (a4 - a3) * Cp, a5 * Cp], axis=2)
+    rhs = np.concatenate([a0 * Mp + a1 * Cp - a3 * K, a2 * Mp + (a4 - a3) * Cp, a5 * Cp], axis=2)
     P = np.linalg.solve(Kstar, rhs)
     forcing = np.stack([
         omega[:, None] ** 2 * Fc[None] / c,
@@ -448,14 +365,17 @@ def integrate_batch(
     ], axis=2)
     W = np.linalg.solve(Kstar, forcing)
     wc, ws, wg = (np.ascontiguousarray(W[:, :, i]) for i in range(3))
-    jx = jy = 0
-    Q = np.zeros((n_s, n, 2))
-    if has_journal:
-        jx, jy = model.translation_dofs(rotor.journal.node)
-        B = np.zeros((n, 2))
-        B[jx, 0] = B[jy, 1] = 1.0
-        sig = np.array([sigma_of(rotor.journal, w) for w in omega])
-        Q = np.linalg.solve(Kstar, np.broadcast_to(B, (n_s, n, 2))) * (sig / c)[:, None, None]
+    fdofs = np.array(model.film_dofs(), dtype=np.int64).reshape(m_f, 2)
+    rho = np.array([c / j.clearance for j in films])
+    kinds = np.array([film_model(j.model).kernel_id for j in films], dtype=np.int64)
+    Q = np.zeros((n_s, n, 2 * m_f))
+    if films:
+        B = np.zeros((n, 2 * m_f))
+        for j in range(m_f):
+            B[fdofs[j, 0], 2 * j] = B[fdofs[j, 1], 2 * j + 1] = 1.0
+        # sigma_j / c_ref: film j's force over its sigma, in the units of u
+        sig = np.array([[film_model(j.model).scale(j, w) for j in films] for w in omega])
+        Q = np.linalg.solve(Kstar, np.broadcast_to(B, (n_s, n, 2 * m_f))) * np.repeat(sig / c, 2, axis=1)[:, None, :]
 
     # initial state in tau units: u = q / c, u' = qdot / (c Omega); u'' from the equation of motion at tau = 0
     if initial is None:
@@ -465,23 +385,24 @@ def integrate_batch(
         raise InputError(f"initial has shape {initial.shape}: allowed: (n_speeds, 2, n_dof) = {(n_s, 2, n)}")
     u0 = initial[:, 0] / c
     v0 = initial[:, 1] / (c * omega[:, None])
-    g_init = np.zeros((n_s, 2))
+    g_init = np.zeros((n_s, 2 * m_f))
     f0 = forcing[:, :, 0] + forcing[:, :, 2]  # cos(0) = 1, sin(0) = 0
-    if has_journal:
-        from .bearings.short import capone_force  # vectorised form of the same kernel
-
-        e0 = np.hypot(u0[:, jx], u0[:, jy])
+    for j, jb in enumerate(films):
+        jx, jy = fdofs[j]
+        r = rho[j]
+        e0 = np.hypot(u0[:, jx], u0[:, jy]) * r
         if np.any(e0 >= 1):  # the film force is not defined there (a start past the limit stops at step 1)
             i = int(np.argmax(e0 >= 1))
-            raise ContactError(e0[i], speeds[i], 0.0, clearance_m=c, node=rotor.journal.node,
-                               limit=contact_eccentricity)
-        fx, fy = capone_force(u0[:, jx], u0[:, jy], v0[:, jx], v0[:, jy])
-        g_init = np.stack([fx, fy], axis=1)
+            raise ContactError(e0[i], speeds[i], 0.0, clearance_m=jb.clearance, node=jb.node,
+                               limit=contact_eccentricity, bearing=jb.label if m_f > 1 else None)
+        fx, fy = film_model(jb.model).force(r * u0[:, jx], r * u0[:, jy], r * v0[:, jx], r * v0[:, jy])
+        g_init[:, 2 * j] = fx
+        g_init[:, 2 * j + 1] = fy
         fb = np.zeros((n_s, n))
-        fb[:, jx] = sig / c * fx
-        fb[:, jy] = sig / c * fy
+        fb[:, jx] = sig[:, j] / c * fx
+        fb[:, jy] = sig[:, j] / c * fy
         f0 = f0 + fb
-    acc0 = np.linalg.solve(Mp, f0[..., None] - (Cp @ v0[..., None]) - (K[None] @ u0[..., None]))[..., 0]
+    acc0 = np.linalg.solve(Mp, f0[..., None] - (Cp @ v0[..., None]) - (K @ u0[..., None]))[..., 0]
     state0 = np.ascontiguousarray(np.concatenate([u0, v0, acc0], axis=1))
 
     shape = (n_s, n_rec, len(dofs))
@@ -496,10 +417,11 @@ def integrate_batch(
     status = np.zeros(n_s, dtype=np.int64)
     fail_step = np.zeros(n_s, dtype=np.int64)
     fail_value = np.full(n_s, np.nan)
+    fail_film = np.full(n_s, -1, dtype=np.int64)
     newton_total = np.zeros(n_s, dtype=np.int64)
-    _kernel(np.ascontiguousarray(P), wc, ws, wg, np.ascontiguousarray(Q), state0, g_init, dtau, coef,
-            n_skip + n_rec - 1, n_skip, rec_idx, has_journal, jx, jy, float(contact_eccentricity),
-            _wall_limit(contact_eccentricity), out_u, out_v, status, fail_step, fail_value, newton_total)
+    _kernel(np.ascontiguousarray(P), wc, ws, wg, np.ascontiguousarray(Q), state0, np.ascontiguousarray(g_init),
+            dtau, coef, n_skip + n_rec - 1, n_skip, rec_idx, fdofs, rho, kinds, float(contact_eccentricity),
+            wall_limit(contact_eccentricity), out_u, out_v, status, fail_step, fail_value, fail_film, newton_total)
     tau = (n_skip + np.arange(n_rec)) * dtau
     fail_time = np.where(status != STATUS_OK, fail_step * dtau / omega, np.nan)
     steps_done = np.where(status == STATUS_OK, n_skip + n_rec - 1, np.maximum(fail_step, 1))
@@ -519,15 +441,18 @@ def integrate_batch(
         fail_value=fail_value,
         newton_mean=newton_total / steps_done,
         contact_eccentricity=float(contact_eccentricity),
-        clearance_m=c if has_journal else None,
-        node=rotor.journal.node if has_journal else None,
+        clearance_m=c if films else None,
+        node=films[0].node if m_f == 1 else None,
+        fail_film=fail_film,
+        film_names=tuple(j.name for j in films),
+        film_nodes=tuple(j.node for j in films),
+        film_clearances_m=tuple(j.clearance for j in films),
     )
 
 
 def _default_dofs(model: LinearModel) -> tuple[str, ...]:
-    if model.rotor.journal is not None:
-        j = model.rotor.journal.node
-        return (f"x{j}", f"y{j}")
+    if model.rotor.journals:  # every film's x and y
+        return tuple(f"{d}{j.node}" for j in model.rotor.journals for d in ("x", "y"))
     return tuple(f"{d}{n}" for n in range(1, model.rotor.n_nodes + 1) for d in ("x", "y")
                  if n in model._index)
 
@@ -599,7 +524,7 @@ def integrate(
         condition); ``"rest"``: all zero; or a
         ``(2, n_dof)`` array of displacements (m) and velocities (m/s).
     initial_offset
-        Added to the journal's initial x and y, in units of the clearance (a perturbation to trigger whirl in a
+        Added to every journal's initial x and y, in units of its clearance (a perturbation to trigger whirl in a
         rotor without unbalance).
     contact_eccentricity
         Eccentricity ratio reported as contact with the bearing wall (default :data:`CONTACT_ECCENTRICITY` = 0.99,
@@ -665,7 +590,7 @@ def _initial_states(model: LinearModel, speeds: np.ndarray, initial, offset) -> 
     if any(offset):
         if model.journal != "oil":
             raise InputError("initial_offset moves the journal: allowed only for a model with the oil film")
-        jx, jy = model.translation_dofs(model.rotor.journal.node)
-        init[:, 0, jx] += offset[0] * model.rotor.journal.clearance
-        init[:, 0, jy] += offset[1] * model.rotor.journal.clearance
+        for j, (jx, jy) in zip(model.films, model.film_dofs(), strict=True):  # every film, in its own clearance
+            init[:, 0, jx] += offset[0] * j.clearance
+            init[:, 0, jy] += offset[1] * j.clearance
     return init

@@ -1,7 +1,10 @@
 """A second integrator for the same equations: scipy's adaptive ``solve_ivp`` on the first-order form.
 
 It integrates exactly the dimensionless equation the Newmark solver integrates (Eq. (14), ``tau = Omega t``,
-``u = q / c``), written as ``s' = [u', M'^-1 (F'(tau) + (sigma/c) B f(u_b, u_b') - C' u' - K u)]``. It serves as the
+``u = q / c`` with ``c`` the first film's clearance), written as
+``s' = [u', M'^-1 (F'(tau) + sum_j (sigma_j / c) B_j f_j(rho_j u_j, rho_j u_j') - C' u' - K u)]`` with
+``rho_j = c / c_j`` for every oil film j, each through the compiled form of its model
+(:func:`rotorlib.bearings.compiled.film_force_jac`). It serves as the
 accuracy reference in the tests and as the plain baseline of the benchmarks; it is far too slow for sweeps.
 """
 
@@ -11,7 +14,8 @@ import numba
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from .bearings.short import capone_scalar, sigma_of
+from .bearings import film_model
+from .bearings.compiled import film_force_jac
 from .description import Rotor
 from .errors import ContactError, DivergenceError
 from .model import LinearModel, build_model
@@ -21,19 +25,25 @@ __all__ = ["integrate_ivp"]
 
 
 @numba.njit(cache=True)
-def _rhs(tau, s, A_K, A_C, fc, fs, fg, qb, jx, jy, has_journal, out_e):
+def _rhs(tau, s, A_K, A_C, fc, fs, fg, qb, fdofs, rho, kinds, out_e):
     n = A_K.shape[0]
     ds = np.empty(2 * n)
     ct, st = np.cos(tau), np.sin(tau)
-    fx = fy = 0.0
-    if has_journal:
-        x, y, dx, dy = s[jx], s[jy], s[n + jx], s[n + jy]
+    m = kinds.shape[0]
+    f = np.zeros(2 * m)
+    for j in range(m):
+        jx, jy = fdofs[j, 0], fdofs[j, 1]
+        x, y, dx, dy = rho[j] * s[jx], rho[j] * s[jy], rho[j] * s[n + jx], rho[j] * s[n + jy]
         out_e[0] = max(out_e[0], np.sqrt(x * x + y * y))
         if x * x + y * y < 1.0:
-            fx, fy = capone_scalar(x, y, dx, dy)
+            r = film_force_jac(kinds[j], x, y, dx, dy)
+            f[2 * j] = r[0]
+            f[2 * j + 1] = r[1]
     for i in range(n):
         ds[i] = s[n + i]
-        acc = fc[i] * ct + fs[i] * st + fg[i] + qb[i, 0] * fx + qb[i, 1] * fy
+        acc = fc[i] * ct + fs[i] * st + fg[i]
+        for c in range(2 * m):
+            acc += qb[i, c] * f[c]
         for j in range(n):
             acc -= A_K[i, j] * s[j] + A_C[i, j] * s[n + j]
         ds[n + i] = acc
@@ -73,36 +83,43 @@ def integrate_ivp(
     idx = np.array([m.dof(d) for d in dofs])
     n = m.n_dof
     omega = speeds[0] * np.pi / 30
-    has_journal = m.journal == "oil"
-    c = m.rotor.journal.clearance if has_journal else 1.0
+    films = m.films
+    c = films[0].clearance if films else 1.0
+    speed = float(speeds[0])
     Mp = omega**2 * m.M
-    Cp = omega * (omega * m.J + m.C)
+    Cp = omega * (omega * m.J + m.C_at(speed))
     Fc, Fs = m.unbalance_force()
     Minv = np.linalg.inv(Mp)
-    A_K, A_C = Minv @ m.K, Minv @ Cp
+    A_K, A_C = Minv @ m.K_at(speed), Minv @ Cp
     fc, fs = Minv @ (omega**2 * Fc / c), Minv @ (omega**2 * Fs / c)
-    fg = Minv @ (m.gravity_force() / c)
-    jx = jy = 0
-    qb = np.zeros((n, 2))
-    if has_journal:
-        jx, jy = m.translation_dofs(m.rotor.journal.node)
-        qb = Minv[:, [jx, jy]] * sigma_of(m.rotor.journal, omega) / c
+    fg = Minv @ (m.static_force() / c)
+    fdofs = np.array(m.film_dofs(), dtype=np.int64).reshape(len(films), 2)
+    rho = np.array([c / j.clearance for j in films])
+    kinds = np.array([film_model(j.model).kernel_id for j in films], dtype=np.int64)
+    qb = np.zeros((n, 2 * len(films)))
+    for j, jb in enumerate(films):
+        qb[:, 2 * j:2 * j + 2] = Minv[:, list(fdofs[j])] * film_model(jb.model).scale(jb, omega) / c
     init = _initial_states(m, speeds, initial, initial_offset)[0]
     s0 = np.concatenate([init[0] / c, init[1] / (c * omega)])
     n_rec = round(revolutions * samples_per_rev)
     tau_eval = 2 * np.pi * (discard + np.arange(n_rec) / samples_per_rev)
     emax = np.zeros(1)
 
-    def contact(tau, s, *args):  # event: the journal reaches the wall
-        return 1.0 - (s[jx] ** 2 + s[jy] ** 2) if has_journal else 1.0
+    def contact(tau, s, *args):  # event: a journal reaches the wall
+        if not films:
+            return 1.0
+        return 1.0 - max((rho[j] ** 2) * (s[fdofs[j, 0]] ** 2 + s[fdofs[j, 1]] ** 2) for j in range(len(films)))
 
     contact.terminal = True
-    args = (A_K, A_C, fc, fs, fg, qb, jx, jy, has_journal, emax)
+    args = (A_K, A_C, fc, fs, fg, qb, fdofs, rho, kinds, emax)
     sol = solve_ivp(_rhs, (0.0, tau_eval[-1]), s0, method=method, t_eval=tau_eval, rtol=rtol, atol=atol,
                     args=args, events=contact)
     if sol.status == 1:
         tau_c = float(sol.t_events[0][0])
-        raise ContactError(1.0, speeds[0], tau_c / omega)
+        s_c = sol.y_events[0][0]
+        j = int(np.argmax([rho[j] ** 2 * (s_c[fdofs[j, 0]] ** 2 + s_c[fdofs[j, 1]] ** 2) for j in range(len(films))]))
+        raise ContactError(1.0, speeds[0], tau_c / omega, clearance_m=films[j].clearance, node=films[j].node,
+                           bearing=films[j].label if len(films) > 1 else None)
     if sol.status != 0:
         raise DivergenceError(speeds[0], float(sol.t[-1]) / omega, f"solve_ivp: {sol.message}")
     u = sol.y[:n].T

@@ -28,9 +28,9 @@ new step with everything at the new step's speed and time. ``K* = a0 M + a1 (C +
 speed and the step, so it is factorised at every step (LU with partial pivoting, compiled): exact, and for the
 20-DOF LMM about 4 us per step against 0.5 us for the constant-speed kernel, which factorises once per speed
 (measured on the project's shared 2-core machine; the full run-ups of notebook 10, 27 million steps, take about two
-minutes on both cores). The film force is implicit: after the linear solve, the journal
-position solves a 2x2 problem by Newton's method, the kernel of :mod:`rotorlib.newmark`
-(:func:`rotorlib.newmark._journal_newton`) with its velocity coefficient divided by Omega.
+minutes on both cores). The film forces are implicit: after the linear solve, the journal positions solve the
+Newton problem on every film DOF of :func:`rotorlib.filmstep.films_step`, the step the constant-speed kernel of
+:mod:`rotorlib.newmark` uses, with the velocity coefficient divided by Omega.
 
 Output is sampled at a constant rate (cubic Hermite interpolation between steps, from displacement and velocity at
 both ends: fourth-order accurate, below the scheme's own second-order error), or at every step.
@@ -57,26 +57,22 @@ import numba
 import numpy as np
 
 from . import checks
-from .bearings.short import capone_force, sigma_of
+from .bearings import film_model
 from .cache import atomic_save_npz, cache_path, enabled, input_key, read_entry, source_key, write_entry
 from .description import Rotor
 from .errors import ContactError, DivergenceError, InputError
-from .model import LinearModel, build_model
-from .newmark import (
+from .filmstep import (
     CONTACT_ECCENTRICITY,
     NEWTON_MAXITER,
-    OFFSET,
     STATUS_CONTACT,
     STATUS_NEWTON,
     STATUS_NONFINITE,
     STATUS_OK,
-    NewmarkScheme,
-    _contact_error,
-    _contact_flag,
-    _default_dofs,
-    _journal_newton,
-    _wall_limit,
+    films_step,
+    wall_limit,
 )
+from .model import LinearModel, build_model
+from .newmark import OFFSET, NewmarkScheme, _contact_error, _default_dofs
 from .signal import amplitude_spectrum, mask_runs
 
 __all__ = [
@@ -293,10 +289,16 @@ def _time_at_angle(theta, seg_t, seg_w, seg_th, n_seg, j):
 
 
 @numba.njit(cache=True, parallel=True)
-def _kernel(M, C, J, K, fg, Fc, Fs, seg_t, seg_w, seg_th, n_seg, n_steps, dtheta, beta, delta, sig_w, has_journal,
-            jx, jy, e_contact, e_wall, state0, g_init, rec_idx, out_dt, every_step, out_q, n_out, status, fail_t,
-            fail_value, newton_total):
-    """Integrate run r from state0[r] = [u, u', u''] (units of c, per second) along its speed profile."""
+def _kernel(M, C, J, K, fg, Fc, Fs, seg_t, seg_w, seg_th, n_seg, n_steps, dtheta, beta, delta, sig_w, fdofs, rho,
+            kinds, tb_dofs, tb_w, tb_coef, e_contact, e_wall, state0, g_init, rec_idx, out_dt, every_step, out_q,
+            n_out, status, fail_t, fail_value, fail_film, newton_total):
+    """Integrate run r from state0[r] = [u, u', u''] (units of c, per second) along its speed profile.
+
+    The films (``fdofs``, ``rho``, ``kinds``, ``sig_w`` = each film's sigma per rad/s over ``c_ref``) enter through
+    :func:`rotorlib.filmstep.films_step`, as in the constant-speed kernel. Linear bearings tabulated against
+    speed (``tb_dofs``; coefficients ``kxx kxy kyx kyy cxx cxy cyx cyy`` at the speeds ``tb_w``, rad/s) are
+    interpolated at each step's speed and added to ``K`` and ``C`` there.
+    """
     n_runs = Fc.shape[0]
     n = M.shape[0]
     n_rec = rec_idx.shape[0]
@@ -307,17 +309,18 @@ def _kernel(M, C, J, K, fg, Fc, Fs, seg_t, seg_w, seg_th, n_seg, n_steps, dtheta
         Ks = np.empty((n, n))
         piv = np.empty(n, dtype=np.int64)
         x = np.empty(n)
-        q0 = np.empty(n)
-        q1 = np.empty(n)
         s1 = np.empty(n)
         s2 = np.empty(n)
         ur0 = np.empty(n_rec)
         vr0 = np.empty(n_rec)
-        g0 = g_init[r, 0]
-        g1 = g_init[r, 1]
-        p0 = g0
-        p1 = g1
+        nf = kinds.shape[0]
+        Qf = np.empty((n, 2 * nf))
+        col = np.empty(n)
+        work = np.empty((2 * nf, 10 + 4 * nf))
+        g = g_init[r].copy()
+        gp = g_init[r].copy()
         status[r] = STATUS_OK
+        fail_film[r] = -1
         total = 0
         for m in range(n_rec):
             out_q[r, 0, m] = u[rec_idx[m]]
@@ -349,48 +352,49 @@ def _kernel(M, C, J, K, fg, Fc, Fs, seg_t, seg_w, seg_th, n_seg, n_steps, dtheta
                     rhs += M[i, jj] * s1[jj] + cij * s2[jj]
                     Ks[i, jj] = a0 * M[i, jj] + a1 * cij + K[i, jj]
                 x[i] = rhs
+            if tb_dofs.shape[0] > 0:  # tabulated bearings at this step's speed (linear interpolation)
+                it_ = 0
+                while it_ < tb_w.shape[0] - 2 and w1 > tb_w[it_ + 1]:
+                    it_ += 1
+                fr = (w1 - tb_w[it_]) / (tb_w[it_ + 1] - tb_w[it_]) if tb_w.shape[0] > 1 else 0.0
+                for b in range(tb_dofs.shape[0]):
+                    for ia in range(2):
+                        for ib in range(2):
+                            lo = tb_coef[b, it_, 2 * ia + ib]
+                            kb = lo + fr * (tb_coef[b, min(it_ + 1, tb_w.shape[0] - 1), 2 * ia + ib] - lo)
+                            lo = tb_coef[b, it_, 4 + 2 * ia + ib]
+                            cb = lo + fr * (tb_coef[b, min(it_ + 1, tb_w.shape[0] - 1), 4 + 2 * ia + ib] - lo)
+                            da = tb_dofs[b, ia]
+                            db = tb_dofs[b, ib]
+                            Ks[da, db] += kb + a1 * cb
+                            x[da] += cb * s2[db]
             if not _lu_factor(Ks, piv):
                 status[r] = STATUS_NONFINITE
                 fail_t[r] = t1
                 fail_value[r] = np.nan
                 break
             _lu_solve(Ks, piv, x)
-            if has_journal:
-                sg = sig_w * w1
-                for i in range(n):
-                    q0[i] = 0.0
-                    q1[i] = 0.0
-                q0[jx] = sg
-                q1[jy] = sg
-                _lu_solve(Ks, piv, q0)
-                _lu_solve(Ks, piv, q1)
+            if nf > 0:
+                # the films' influence columns: K*^-1 times a unit force at each film DOF, times its sigma over c
+                for jf in range(nf):
+                    sg = sig_w[jf] * w1
+                    for a in range(2):
+                        for i in range(n):
+                            col[i] = 0.0
+                        col[fdofs[jf, a]] = sg
+                        _lu_solve(Ks, piv, col)
+                        for i in range(n):
+                            Qf[i, 2 * jf + a] = col[i]
                 # film velocity per tau: u_b' / Omega = (a1 z + h) / Omega with h from the Newmark velocity update
-                hh0 = (-a1 * u[jx] - a4 * v[jx] - a5 * acc[jx]) / w1
-                hh1 = (-a1 * u[jy] - a4 * v[jy] - a5 * acc[jy]) / w1
-                e0 = 2.0 * g0 - p0
-                e1 = 2.0 * g1 - p1
-                p0 = g0
-                p1 = g1
-                z0 = x[jx] + q0[jx] * e0 + q1[jx] * e1
-                z1 = x[jy] + q0[jy] * e0 + q1[jy] * e1
-                if z0 * z0 + z1 * z1 >= 0.99:
-                    z0 = u[jx] + h * v[jx]
-                    z1 = u[jy] + h * v[jy]
-                    ez = z0 * z0 + z1 * z1
-                    if ez >= 0.999:
-                        z0 *= 0.999 / math.sqrt(ez)
-                        z1 *= 0.999 / math.sqrt(ez)
-                z0, z1, g0, g1, it, flag = _journal_newton(x[jx], x[jy], q0[jx], q1[jx], q0[jy], q1[jy], hh0, hh1,
-                                                           a1 / w1, z0, z1)
+                flag, film, e, it = films_step(x, Qf, u, v, acc, fdofs, rho, kinds, a1, a4, a5, w1, a1 / w1, h, g, gp,
+                                               e_contact, e_wall, work)
                 total += it
-                flag = _contact_flag(flag, z0 * z0 + z1 * z1, e_contact, e_wall)
                 if flag != STATUS_OK:
                     status[r] = flag
                     fail_t[r] = t1
-                    fail_value[r] = math.sqrt(z0 * z0 + z1 * z1)
+                    fail_value[r] = e
+                    fail_film[r] = film
                     break
-                for i in range(n):
-                    x[i] += q0[i] * g0 + q1[i] * g1
             for m in range(n_rec):
                 ur0[m] = u[rec_idx[m]]
                 vr0[m] = v[rec_idx[m]]
@@ -475,13 +479,15 @@ class RunResult:
     fail_value: float = float("nan")
     inputs: dict[str, Any] = field(default_factory=dict, repr=False)
     from_cache: bool = False
+    fail_film: int = -1
 
     def exception(self) -> Exception | None:
         """The exception a failed run stands for (None if it ran to the end)."""
-        journal = self.inputs.get("rotor", {}).get("journal") or {}  # the clearance and node, for a contact
+        journals = self.inputs.get("rotor", {}).get("journals") or []  # the clearance and node, for a contact
+        j = journals[self.fail_film] if 0 <= self.fail_film < len(journals) else {}
         return _exception(self.status, self.profile, self.fail_time_s, self.fail_value,
-                          self.inputs.get("contact_eccentricity", CONTACT_ECCENTRICITY), journal.get("clearance"),
-                          journal.get("node"))
+                          self.inputs.get("contact_eccentricity", CONTACT_ECCENTRICITY), j.get("clearance"),
+                          j.get("node"), (j.get("label") or None) if len(journals) > 1 else None)
 
     @property
     def speed_rpm(self) -> np.ndarray:
@@ -509,7 +515,7 @@ class RunResult:
         meta = {"profile": self.profile.to_dict(), "dofs": list(self.dofs), "sample_rate_hz": self.sample_rate_hz,
                 "steps_per_rev": self.steps_per_rev, "newton_mean": self.newton_mean, "error": self.error,
                 "status": self.status, "fail": [repr(self.fail_time_s), repr(self.fail_value)],
-                "inputs": self.inputs}
+                "fail_film": self.fail_film, "inputs": self.inputs}
         atomic_save_npz(Path(path), t=self.t, q=self.q, meta=np.array(json.dumps(meta)))
 
     @classmethod
@@ -521,14 +527,14 @@ class RunResult:
             return cls(SpeedProfile(tuple(p["times_s"]), tuple(p["speeds_rpm"])), tuple(meta["dofs"]), z["t"],
                        z["q"], meta["sample_rate_hz"], int(meta["steps_per_rev"]), float(meta["newton_mean"]),
                        meta["error"], int(meta["status"]), float(meta["fail"][0]), float(meta["fail"][1]),
-                       meta["inputs"])
+                       meta["inputs"], fail_film=int(meta["fail_film"]))
 
 
 def _model_of(rotor: Rotor | LinearModel, model: str, journal: str) -> LinearModel:
     if isinstance(rotor, LinearModel):
         return rotor
     if isinstance(rotor, Rotor):
-        return build_model(rotor, model, journal if rotor.journal is not None else "oil")
+        return build_model(rotor, model, journal if rotor.journals else "oil")
     raise InputError(f"expected a Rotor or LinearModel, got {type(rotor).__name__}")
 
 
@@ -539,7 +545,7 @@ def _initial(m: LinearModel, speed_rpm: float, initial, offset) -> np.ndarray:
         # linear bearings only: the static deflection K q = F_g (a free rotor, K singular, starts at rest)
         init = np.zeros((2, m.n_dof))
         if np.linalg.matrix_rank(m.K) == m.n_dof:
-            init[0] = np.linalg.solve(m.K, m.gravity_force())
+            init[0] = np.linalg.solve(m.K, m.static_force())
         return init + _initial_states(m, np.array([float(speed_rpm)]), "rest", offset)[0]
     return _initial_states(m, np.array([float(speed_rpm)]), initial, offset)[0]
 
@@ -674,19 +680,21 @@ def integrate_profiles(
 def _run(m, models, profiles, N, fs, dofs, rec_idx, scheme, initial, offset, e_contact) -> list[RunResult]:
     n = m.n_dof
     n_runs = len(profiles)
-    has_journal = m.journal == "oil"
-    c = m.rotor.journal.clearance if has_journal else 1.0
-    jx = jy = 0
-    sig_w = 0.0
-    if has_journal:
-        jx, jy = m.translation_dofs(m.rotor.journal.node)
-        sig_w = sigma_of(m.rotor.journal, 1.0) / c  # sigma per rad/s, over c
+    films = m.films
+    nf = len(films)
+    c = films[0].clearance if films else 1.0  # the reference clearance: u = q / c
+    fdofs = np.array(m.film_dofs(), dtype=np.int64).reshape(nf, 2)
+    rho = np.array([c / j.clearance for j in films])
+    kinds = np.array([film_model(j.model).kernel_id for j in films], dtype=np.int64)
+    # sigma per rad/s over c (a film's force scale grows with the spin speed: the bearing contract)
+    sig_w = np.array([film_model(j.model).scale(j, 1.0) / c for j in films])
+    tb_dofs, tb_w, tb_coef = _tabulated(m, profiles)
     Fc = np.zeros((n_runs, n))
     Fs = np.zeros((n_runs, n))
     for r, mm in enumerate(models):
         fc, fs_ = mm.unbalance_force()
         Fc[r], Fs[r] = fc / c, fs_ / c
-    fg = m.gravity_force() / c
+    fg = m.static_force() / c
     P = max(len(p.times_s) for p in profiles)
     seg_t = np.zeros((n_runs, P))
     seg_w = np.zeros((n_runs, P))
@@ -695,7 +703,7 @@ def _run(m, models, profiles, N, fs, dofs, rec_idx, scheme, initial, offset, e_c
     dtheta = 2 * np.pi / N
     n_steps = np.zeros(n_runs, dtype=np.int64)
     state0 = np.zeros((n_runs, 3, n))
-    g_init = np.zeros((n_runs, 2))
+    g_init = np.zeros((n_runs, 2 * nf))
     n_alloc = np.zeros(n_runs, dtype=np.int64)
     for r, p in enumerate(profiles):
         k = len(p.times_s)
@@ -711,28 +719,33 @@ def _run(m, models, profiles, N, fs, dofs, rec_idx, scheme, initial, offset, e_c
         u0 = init[0] / c
         v0 = init[1] / c
         f = fg + w0**2 * Fc[r] + (seg_w[r, 1] - w0) / (seg_t[r, 1]) * (-Fs[r])  # F_e at theta = 0
-        if has_journal:
-            e0 = math.hypot(u0[jx], u0[jy])
+        f = f.copy()
+        for jf, jb in enumerate(films):
+            jx, jy = fdofs[jf]
+            e0 = math.hypot(u0[jx], u0[jy]) * rho[jf]
             if e0 >= 1:
-                raise ContactError(e0, p.speeds_rpm[0], 0.0, clearance_m=c, node=m.rotor.journal.node,
-                                   limit=e_contact)
-            fx, fy = capone_force(u0[jx], u0[jy], v0[jx] / w0, v0[jy] / w0)
-            g_init[r] = fx, fy
-            f = f.copy()
-            f[jx] += sig_w * w0 * fx
-            f[jy] += sig_w * w0 * fy
-        a0 = np.linalg.solve(m.M, f - (m.C + w0 * m.J) @ v0 - m.K @ u0)
+                raise ContactError(e0, p.speeds_rpm[0], 0.0, clearance_m=jb.clearance, node=jb.node,
+                                   limit=e_contact, bearing=jb.label if nf > 1 else None)
+            fx, fy = film_model(jb.model).force(rho[jf] * u0[jx], rho[jf] * u0[jy], rho[jf] * v0[jx] / w0,
+                                                rho[jf] * v0[jy] / w0)
+            g_init[r, 2 * jf:2 * jf + 2] = fx, fy
+            f[jx] += sig_w[jf] * w0 * fx
+            f[jy] += sig_w[jf] * w0 * fy
+        s0 = p.speeds_rpm[0]
+        a0 = np.linalg.solve(m.M, f - (m.C_at(s0) + w0 * m.J) @ v0 - m.K_at(s0) @ u0)
         state0[r] = u0, v0, a0
     out_q = np.full((n_runs, int(n_alloc.max()), len(dofs)), np.nan)
     n_out = np.zeros(n_runs, dtype=np.int64)
     status = np.zeros(n_runs, dtype=np.int64)
     fail_t = np.full(n_runs, np.nan)
     fail_value = np.full(n_runs, np.nan)
+    fail_film = np.full(n_runs, -1, dtype=np.int64)
     newton_total = np.zeros(n_runs, dtype=np.int64)
     _kernel(np.ascontiguousarray(m.M), np.ascontiguousarray(m.C), np.ascontiguousarray(m.J),
             np.ascontiguousarray(m.K), fg, Fc, Fs, seg_t, seg_w, seg_th, n_seg, n_steps, dtheta, scheme.alpha,
-            scheme.delta, sig_w, has_journal, jx, jy, e_contact, _wall_limit(e_contact), state0, g_init, rec_idx,
-            1.0 / fs if fs is not None else 0.0, fs is None, out_q, n_out, status, fail_t, fail_value, newton_total)
+            scheme.delta, sig_w, fdofs, rho, kinds, tb_dofs, tb_w, tb_coef, e_contact, wall_limit(e_contact), state0,
+            g_init, rec_idx, 1.0 / fs if fs is not None else 0.0, fs is None, out_q, n_out, status, fail_t,
+            fail_value, fail_film, newton_total)
     out = []
     for r, p in enumerate(profiles):
         k = int(n_out[r])
@@ -742,12 +755,34 @@ def _run(m, models, profiles, N, fs, dofs, rec_idx, scheme, initial, offset, e_c
         else:
             t = np.arange(k) / fs
         steps = max(int(n_steps[r]) if status[r] == STATUS_OK else 1, 1)
+        jf = int(fail_film[r])
+        film = films[jf] if jf >= 0 else None
         exc = _exception(int(status[r]), p, float(fail_t[r]), float(fail_value[r]), e_contact,
-                         c if has_journal else None, m.rotor.journal.node if has_journal else None)
-        newton = float(newton_total[r] / steps) if has_journal else float("nan")
+                         film.clearance if film else None, film.node if film else None,
+                         film.label if film is not None and nf > 1 else None)
+        newton = float(newton_total[r] / steps) if films else float("nan")
         out.append(RunResult(p, tuple(dofs), t, out_q[r, :k] * c, fs, N, newton, None if exc is None else str(exc),
-                             int(status[r]), float(fail_t[r]), float(fail_value[r])))
+                             int(status[r]), float(fail_t[r]), float(fail_value[r]), fail_film=jf))
     return out
+
+
+def _tabulated(m: LinearModel, profiles: Sequence[SpeedProfile]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The tabulated linear bearings on one speed grid (rad/s; the union of their tables, where piecewise-linear
+    interpolation gives each table's own values), refused if a profile leaves a table's range."""
+    tab = m.tabulated
+    if not tab:
+        return np.zeros((0, 2), dtype=np.int64), np.zeros(1), np.zeros((0, 1, 8))
+    lo = min(min(p.speeds_rpm) for p in profiles)
+    hi = max(max(p.speeds_rpm) for p in profiles)
+    for b in tab:  # the profiles' extreme speeds: coefficients() names the table's range if one is outside
+        b.coefficients(lo)
+        b.coefficients(hi)
+    grid = np.unique(np.concatenate([b.speeds_rpm for b in tab]))
+    coef = np.array([[np.concatenate([x.ravel() for x in b.coefficients(float(min(max(sp, b.speeds_rpm[0]),
+                                                                                    b.speeds_rpm[-1])))])
+                      for sp in grid] for b in tab])
+    dofs = np.array([m.translation_dofs(b.node) for b in tab], dtype=np.int64)
+    return dofs, grid * RPM, coef
 
 
 def _times_at_angles(p: SpeedProfile, theta: np.ndarray) -> np.ndarray:
@@ -761,14 +796,15 @@ def _times_at_angles(p: SpeedProfile, theta: np.ndarray) -> np.ndarray:
 
 
 def _exception(status: int, p: SpeedProfile, t: float, value: float, e_contact: float, clearance_m: float | None,
-               node: int | None) -> Exception | None:
+               node: int | None, bearing: str | None = None) -> Exception | None:
     if status == STATUS_OK:
         return None
     spd = float(p.speed_rpm(t))
     if status == STATUS_CONTACT:
-        return _contact_error(value, spd, t, e_contact, clearance_m, node)
+        return _contact_error(value, spd, t, e_contact, clearance_m, node, bearing)
     if status == STATUS_NEWTON:
-        return DivergenceError(spd, t, f"Newton iteration on the journal did not converge in {NEWTON_MAXITER} "
+        film = f"film {bearing}" if bearing else "the journal"
+        return DivergenceError(spd, t, f"Newton iteration on {film} did not converge in {NEWTON_MAXITER} "
                                        f"iterations at eccentricity ratio {value:.4g}")
     return DivergenceError(spd, t, "the state became non-finite")
 
