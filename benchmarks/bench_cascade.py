@@ -188,8 +188,8 @@ def baseline_accuracy(speeds: list[float], revolutions: int = 4) -> dict:
 # vectorised across speeds (numpy) vs compiled and parallel over speeds (numba)
 # ------------------------------------------------------------------------------------------------------------------
 
-KERNEL_ARGS = ("P wc ws wg Q state0 g_init dtau coef n_steps n_skip rec_idx has_journal jx jy e_contact out_u out_v "
-               "status fail_step fail_value newton_total").split()
+KERNEL_ARGS = ("P wc ws wg Q state0 g_init dtau coef n_steps n_skip rec_idx fdofs rho kinds e_contact e_wall out_u "
+               "out_v status fail_step fail_value fail_film newton_total").split()
 
 
 def kernel_arguments(speeds: np.ndarray, revolutions: int, steps_per_rev: int) -> dict:
@@ -208,8 +208,8 @@ def kernel_arguments(speeds: np.ndarray, revolutions: int, steps_per_rev: int) -
     return captured
 
 
-def numpy_kernel(P, wc, ws, wg, Q, state0, g_init, dtau, coef, n_steps, n_skip, rec_idx, has_journal, jx, jy,
-                 e_contact, out_u, out_v, status, fail_step, fail_value, newton_total):
+def numpy_kernel(P, wc, ws, wg, Q, state0, g_init, dtau, coef, n_steps, n_skip, rec_idx, fdofs, rho, kinds,
+                 e_contact, e_wall, out_u, out_v, status, fail_step, fail_value, fail_film, newton_total):
     """The numba kernel's step, written in numpy: every operation vectorised across the speeds.
 
     Same scheme, same predictor and the same damped Newton iteration on the journal (Capone force and Jacobian for
@@ -217,6 +217,8 @@ def numpy_kernel(P, wc, ws, wg, Q, state0, g_init, dtau, coef, n_steps, n_skip, 
     (none occur in the benchmark's sweeps; the function stops if one does).
     """
     n = P.shape[1]
+    has_journal = kinds.shape[0] == 1  # the rig's one film (rho = 1)
+    jx, jy = fdofs[0]
     a0, a1, a2, a3, a4, a5 = coef
     use_acc = a5 != 0.0
     width = 3 * n if use_acc else 2 * n
@@ -334,7 +336,7 @@ def compare_numpy(n_speeds: int, revolutions: int, repeats: int = 3) -> dict:
     for name, kern in (("numba", nm._kernel), ("numpy", numpy_kernel)):
         for _ in range(repeats if name == "numba" else 1):
             a = dict(args)
-            for key in ("out_u", "out_v", "status", "fail_step", "fail_value", "newton_total"):
+            for key in ("out_u", "out_v", "status", "fail_step", "fail_value", "fail_film", "newton_total"):
                 a[key] = np.zeros_like(args[key])
             a["out_u"][:] = np.nan
             t = time.perf_counter()

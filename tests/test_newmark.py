@@ -16,6 +16,8 @@ import pytest
 
 import rotorlib as rl
 from rotorlib.errors import ContactError, DivergenceError, InputError
+from rotorlib.filmstep import _contact_flag
+from rotorlib.filmstep import wall_limit as _wall_limit
 from rotorlib.newmark import (
     CONTACT_ECCENTRICITY,
     STATUS_CONTACT,
@@ -24,8 +26,6 @@ from rotorlib.newmark import (
     STATUS_OK,
     BatchResult,
     NewmarkScheme,
-    _contact_flag,
-    _wall_limit,
     integrate,
     integrate_batch,
 )

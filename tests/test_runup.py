@@ -18,7 +18,8 @@ from scipy.optimize import minimize_scalar
 
 import rotorlib as rl
 from rotorlib.errors import ContactError, DivergenceError, InputError
-from rotorlib.newmark import CONTACT_ECCENTRICITY, _wall_limit, integrate
+from rotorlib.filmstep import wall_limit as _wall_limit
+from rotorlib.newmark import CONTACT_ECCENTRICITY, integrate
 from rotorlib.runup import SpeedProfile, integrate_profile, integrate_profiles, spectrogram, whip_speeds
 from rotorlib.stability import threshold_speed
 from rotorlib.sweeps import loading_condition
