@@ -9,7 +9,7 @@ at the new step (fully implicit, the paper's Eq. (19)). After its own linear sol
 where ``u_lin`` is the new displacement without the films and column ``2j + a`` of ``Q`` the response to a unit
 force (times sigma_j) along axis ``a`` of film ``j``. :func:`films_step` finds the film forces ``f`` by Newton's
 method on all film DOFs at once (the films couple through ``Q``: each journal's force moves every other journal) and
-adds ``Q f`` to ``u_lin``. It is written once and compiled twice (with and without fastmath, as its callers are).
+adds ``Q f`` to ``u_lin``. It is written once and inlined into both kernels (each compiles it with its own flags).
 
 Units: displacements over a reference clearance ``c_ref`` (the first film's); film ``j`` works in its own
 dimensionless frame, ``z_j = rho_j u_j`` with ``rho_j = c_ref / c_j``, its force over its own ``sigma_j``.
@@ -29,7 +29,7 @@ import numpy as np
 from .bearings.compiled import film_force_jac
 
 __all__ = ["CONTACT_ECCENTRICITY", "NEWTON_MAXITER", "NEWTON_TOL", "STATUS_CONTACT", "STATUS_NEWTON",
-           "STATUS_NONFINITE", "STATUS_OK", "films_step", "films_step_fast", "wall_limit"]
+           "STATUS_NONFINITE", "STATUS_OK", "films_step", "wall_limit"]
 
 STATUS_OK, STATUS_CONTACT, STATUS_NEWTON, STATUS_NONFINITE = 0, 1, 2, 3
 # Newton stops when its step on the journal position is below this (units of c); convergence is quadratic, so the
@@ -353,13 +353,9 @@ def _films_step(un, Q, u, v, acc, fdofs, rho, kinds, a1, a4, a5, hdiv, avel, dst
     return STATUS_OK, -1, 0.0, it
 
 
-# one source, two compilations: the constant-speed kernel is compiled with reassociation and contraction (its
-# state update is the hot loop), the run-up kernel without; each calls the matching one, so that the one-film
-# arithmetic is exactly that of the kernels before this module
-films_step = numba.njit(cache=True)(_films_step)
-films_step_fast = numba.njit(cache=True, fastmath={"reassoc", "contract"})(_films_step)
-
-
-def work_array(n_films: int) -> np.ndarray:
-    """Scratch for :func:`films_step` (one per thread: the kernels allocate it per speed or run)."""
-    return np.empty((2 * n_films, 10 + 4 * n_films))
+# Inlined into each caller at numba's IR level, so that it is compiled with the caller's flags: the constant-speed
+# kernel's (reassociation and contraction: its state update is the hot loop) or the run-up kernel's (none). The
+# one-film arithmetic is then exactly that of the kernels before this module. (Two dispatchers of one function with
+# different flags would share one on-disk cache entry, numba's key holding no flags: a cold and a warm cache would
+# then run different code.)
+films_step = numba.njit(inline="always")(_films_step)

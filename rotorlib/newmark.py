@@ -38,7 +38,7 @@ from .filmstep import (
     STATUS_NEWTON,
     STATUS_NONFINITE,
     STATUS_OK,
-    films_step_fast,
+    films_step,
     wall_limit,
 )
 from .model import LinearModel, build_model
@@ -80,7 +80,7 @@ def _kernel(P, wc, ws, wg, Q, state0, g_init, dtau, coef, n_steps, n_skip, rec_i
     """Integrate every speed s of the batch from state0[s] = [u, u', u''] at tau = 0 (dimensionless).
 
     ``P[s] = [P_u, P_v, P_a]`` (module docstring); coef = (a0, ..., a5) of Eqs. (17)-(18). The films (``fdofs``,
-    ``rho``, ``kinds``; none for a linear rotor) enter through :func:`rotorlib.filmstep.films_step_fast`, with
+    ``rho``, ``kinds``; none for a linear rotor) enter through :func:`rotorlib.filmstep.films_step`, with
     ``Q[s]`` their influence columns. Steps n_skip .. n_steps are recorded (u and u' at rec_idx), so that sample 0
     falls on a revolution boundary; u' only if ``out_v`` has room for it (an ``out_v`` with 0 samples records
     none). Contact stops a speed as :func:`rotorlib.filmstep._contact_flag` says, ``fail_film`` naming the film.
@@ -133,8 +133,8 @@ def _kernel(P, wc, ws, wg, Q, state0, g_init, dtau, coef, n_steps, n_skip, rec_i
                         acc += P[s, i, 2 * n + j] * st[2 * n + j]
                 un[i] = acc
             if m > 0:
-                flag, film, e, it = films_step_fast(un, Q[s], st[:n], st[n:2 * n], st[2 * n:], fdofs, rho, kinds,
-                                                    a1, a4, a5, 1.0, a1, dtau, g, gp, e_contact, e_wall, work)
+                flag, film, e, it = films_step(un, Q[s], st[:n], st[n:2 * n], st[2 * n:], fdofs, rho, kinds, a1, a4,
+                                               a5, 1.0, a1, dtau, g, gp, e_contact, e_wall, work)
                 total += it
                 if flag != STATUS_OK:
                     status[s] = flag
