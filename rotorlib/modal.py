@@ -17,10 +17,30 @@ What is not reported as a mode, and why (each test is relative, so it holds in a
   They are told by their shapes: a mode whose shape lies mostly (more than half of its kinetic norm
   ``v^H M v``) in the span of the rigid motions is one; at speed that includes the free rotor's gyroscopic
   nutation, the rigid tilt at ``Omega Jp / Jd``. :attr:`ModalResult.rigid_body_motions` gives their number.
+
+Oil films
+---------
+An oil-film bearing has no stiffness of its own: its linear coefficients depend on where the journal sits, that is
+on the speed. ``journal`` says how the films enter the linear matrices (:func:`modal`, :func:`campbell`,
+:func:`damped_critical_speeds`, :func:`rotorlib.response.unbalance_response`):
+
+* ``"linearised"``: every film linearised at the static equilibrium of each speed
+  (:func:`rotorlib.stability.journal_matrices`; needs a speed > 0);
+* ``"spring"``: each film's linear stand-in (its ``spring`` table), as the paper does for its natural frequencies
+  at rest (28.6 and 105 Hz for the rig);
+* ``"oil"``: the films left out (they act only as nonlinear forces in that model): warned with
+  :class:`FilmsLeftOutWarning`, since the rotor then loses those supports (the rig shows a 1.4 Hz pseudo-mode);
+* ``None`` (the default): ``"spring"`` when every film of the rotor has a stand-in (the rig), else ``"linearised"``
+  (the Jeffcott rotor of ``data/jeffcott_two_journals.toml``: no hidden need for a stand-in). An assembled model
+  built with ``journal="oil"`` gets its films linearised, unless ``extra_stiffness`` or ``extra_damping`` are given:
+  those are then taken as the films' linear representation (the caller's own linearisation).
+
+Linear bearings tabulated against speed enter at each speed's coefficients (:meth:`LinearModel.K_at`).
 """
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -30,18 +50,84 @@ from scipy.optimize import brentq
 
 from . import checks
 from .description import Rotor
-from .errors import InputError
+from .errors import InputError, RotorlibWarning
 from .model import LinearModel, build_model
 
-__all__ = ["CampbellResult", "ModalResult", "campbell", "eigen", "modal", "rigid_body_motions"]
+__all__ = [
+    "JOURNALS",
+    "CampbellResult",
+    "CriticalSpeed",
+    "FilmsLeftOutWarning",
+    "ModalResult",
+    "campbell",
+    "damped_critical_speeds",
+    "eigen",
+    "modal",
+    "rigid_body_motions",
+]
+
+#: how oil films enter the linear matrices (module docstring); None picks one per rotor
+JOURNALS = ("linearised", "spring", "oil")
 
 
-def _as_model(rotor_or_model: Rotor | LinearModel, model: str, journal: str) -> LinearModel:
-    if isinstance(rotor_or_model, LinearModel):
-        return rotor_or_model
+class FilmsLeftOutWarning(RotorlibWarning):
+    """A linear analysis was asked to leave the rotor's oil films out (``journal="oil"``): the message names them and
+    the consequence (the modes are those of the rotor without those supports)."""
+
+
+def _resolve(rotor_or_model: Rotor | LinearModel, model: str, journal: str | None, where: str,
+             extras: bool = False) -> tuple[LinearModel, str]:
+    """The model, and how its films enter: ``"as built"`` (no film to add, or the caller's extras stand for them),
+    ``"linearised"`` or ``"oil"`` (left out: warned here)."""
+    checks.rotor(rotor_or_model, where)
+    if journal is not None:
+        checks.choice(journal, JOURNALS, where, "journal")
     if isinstance(rotor_or_model, Rotor):
-        return build_model(rotor_or_model, model, journal)
-    raise InputError(f"expected a Rotor or LinearModel, got {type(rotor_or_model).__name__}")
+        rotor = rotor_or_model
+        if not rotor.journals:
+            return build_model(rotor, model, "oil"), "as built"
+        if journal is None:
+            journal = "spring" if all(j.spring is not None for j in rotor.journals) else "linearised"
+        m = build_model(rotor, model, "spring" if journal == "spring" else "oil")
+        how = "as built" if journal == "spring" else journal
+    else:
+        m = rotor_or_model
+        if m.journal == "spring" and journal in ("linearised", "oil"):
+            raise InputError(f"{where}: journal = {journal!r} with a model built with journal='spring' (the films' "
+                             "stand-ins are in it): allowed: a model built with journal='oil', or the description")
+        if m.films and journal == "spring":
+            raise InputError(f"{where}: journal = 'spring' with a model built with journal='oil': allowed: a model "
+                             "built with journal='spring', or the description")
+        if not m.films:
+            how = "as built"
+        elif journal is None:
+            how = "as built" if extras else "linearised"
+        else:
+            how = journal
+    if how == "oil" and not extras:
+        names = ", ".join(j.name for j in m.films)
+        warnings.warn(f"{where}: journal='oil' leaves the oil films out of the linear matrices ({names}; they act "
+                      "only as nonlinear forces in that model): the modes are those of the rotor without those "
+                      "supports (pseudo-modes where they held it); journal='linearised' linearises every film at "
+                      "the static equilibrium of each speed, 'spring' takes their stand-ins", FilmsLeftOutWarning,
+                      stacklevel=3)
+    return m, how
+
+
+def speed_matrices(m: LinearModel, how: str, speed_rpm: float, where: str = "modal") -> tuple[np.ndarray, np.ndarray]:
+    """Stiffness and damping ``(K, C)`` of a model at a speed, the films entering as ``how`` says
+    (``"linearised"``: :func:`rotorlib.stability.journal_matrices`; otherwise the tabulated bearings only)."""
+    if how != "linearised":
+        return m.K_at(speed_rpm), m.C_at(speed_rpm)
+    if speed_rpm <= 0:
+        names = ", ".join(j.name for j in m.films)
+        raise InputError(f"{where}: speed {speed_rpm:g} rev/min with the oil films linearised ({names}): allowed: "
+                         "speeds > 0 (at rest a plain bearing carries no load); journal='spring' takes the films' "
+                         "stand-ins at rest")
+    from .stability import journal_matrices  # stability builds on this module
+
+    Kb, Cb, _ = journal_matrices(m, speed_rpm)
+    return m.K + Kb, m.C + Cb
 
 
 def eigen(M: np.ndarray, D: np.ndarray, K: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -145,7 +231,7 @@ def modal(
     rotor_or_model: Rotor | LinearModel,
     speed_rpm: float,
     model: str = "lmm",
-    journal: str = "spring",
+    journal: str | None = None,
     extra_stiffness: np.ndarray | None = None,
     extra_damping: np.ndarray | None = None,
 ) -> ModalResult:
@@ -154,14 +240,17 @@ def modal(
     Parameters
     ----------
     rotor_or_model
-        A description (built with ``model`` and ``journal``) or an assembled :class:`LinearModel`.
+        A description (built with ``model``) or an assembled :class:`LinearModel`.
     speed_rpm
-        Shaft speed (rev/min, >= 0).
+        Shaft speed (rev/min, >= 0; > 0 with the films linearised).
     model : {"lmm", "fem"}
-    journal : {"spring", "oil"}
-        ``"spring"`` (default) takes the journal's linear stand-in, as the paper does for natural frequencies.
+    journal : {None, "linearised", "spring", "oil"}
+        How the oil films enter (module docstring). None: their stand-ins if every film has one (the rig, as the
+        paper quotes its natural frequencies), else every film linearised at the static equilibrium of this speed.
+        ``"oil"`` leaves them out with a :class:`FilmsLeftOutWarning`.
     extra_stiffness, extra_damping
-        Added to K and C (for instance linearised oil-film coefficients).
+        Added to K and C (for instance the caller's own linearised film coefficients; given with a model built with
+        ``journal="oil"`` and ``journal=None`` they stand for the films, which are then not linearised again).
 
     Examples
     --------
@@ -169,17 +258,27 @@ def modal(
     >>> r = modal(load_rotor("data/case1_friswell.toml"), 4000, model="fem")
     >>> [round(float(f), 2) for f in r.frequencies_hz[:4]], r.whirl[:4]
     ([13.59, 13.97, 40.07, 46.91], ['BW', 'FW', 'BW', 'FW'])
+    >>> jeff = modal(load_rotor("data/jeffcott_two_journals.toml"), 3000)   # no stand-ins: films linearised
+    >>> jeff.whirl[:2], [round(float(f), 1) for f in jeff.frequencies_hz[:2]]
+    (['BW', 'FW'], [22.7, 24.6])
     """
     speed_rpm = checks.speed_rpm(speed_rpm, "modal", zero=True)
-    m = _as_model(checks.rotor(rotor_or_model, "modal"), model, journal)
+    extras = extra_stiffness is not None or extra_damping is not None
+    m, how = _resolve(rotor_or_model, model, journal, "modal", extras)
     for name, extra in (("extra_stiffness", extra_stiffness), ("extra_damping", extra_damping)):
         if extra is not None:
             a = checks.real_array(extra, "modal", name)
             if a.shape != m.M.shape or not np.all(np.isfinite(a)):
                 raise InputError(f"modal: {name} of shape {a.shape}: allowed: a finite {m.M.shape} array (n_dof)")
+    K, C = speed_matrices(m, how, speed_rpm)
+    K = K if extra_stiffness is None else K + extra_stiffness
+    C = C if extra_damping is None else C + extra_damping
+    return _modes(m, speed_rpm, K, C)
+
+
+def _modes(m: LinearModel, speed_rpm: float, K: np.ndarray, C: np.ndarray) -> ModalResult:
+    """The modes of ``M q'' + (Omega J + C) q' + K q = 0`` (no checks: the matrices are the caller's)."""
     omega = speed_rpm * np.pi / 30
-    K = m.K if extra_stiffness is None else m.K + extra_stiffness
-    C = m.C if extra_damping is None else m.C + extra_damping
     lam, vec = eigen(m.M, omega * m.J + C, K)
     # Rayleigh's beta K overdamps the stiff local modes (real eigenvalue pairs); spin couples their x and y
     # members into complex pairs with zeta within 1e-4 of 1. They are not vibration modes: keep zeta < 0.99.
@@ -249,14 +348,23 @@ def _branches(r: ModalResult, n_modes: int) -> tuple[np.ndarray, np.ndarray]:
     return np.array(fw[:n_modes]), np.array(bw[:n_modes])
 
 
+def _modal_at(m: LinearModel, how: str, speed_rpm: float, where: str) -> ModalResult:
+    K, C = speed_matrices(m, how, speed_rpm, where)
+    return _modes(m, speed_rpm, K, C)
+
+
 def campbell(
     rotor_or_model: Rotor | LinearModel,
     speeds_rpm: Sequence[float] | np.ndarray,
     model: str = "lmm",
-    journal: str = "spring",
+    journal: str | None = None,
     n_modes: int = 3,
 ) -> CampbellResult:
     """Campbell diagram and critical speeds (crossings of each branch with the 1x line).
+
+    ``journal`` says how oil films enter, as in :func:`modal` (default: their stand-ins if every film has one, else
+    every film linearised at each speed's static equilibrium, which needs speeds > 0). With the films linearised
+    the forward crossings are the damped critical speeds (:func:`damped_critical_speeds` names their modes).
 
     Examples
     --------
@@ -267,14 +375,14 @@ def campbell(
     """
     speeds = checks.speeds(speeds_rpm, "campbell", zero=True, increasing=True, min_size=2)
     n_modes = checks.positive_int(n_modes, "campbell", "n_modes")
-    m = _as_model(checks.rotor(rotor_or_model, "campbell"), model, journal)
+    m, how = _resolve(rotor_or_model, model, journal, "campbell")
     fw = np.zeros((len(speeds), n_modes))
     bw = np.zeros((len(speeds), n_modes))
     for i, s in enumerate(speeds):
-        fw[i], bw[i] = _branches(modal(m, s), n_modes)
+        fw[i], bw[i] = _branches(_modal_at(m, how, s, "campbell"), n_modes)
 
     def branch(s: float, k: int, which: int) -> float:
-        return _branches(modal(m, s), n_modes)[which][k] - s / 60
+        return _branches(_modal_at(m, how, s, "campbell"), n_modes)[which][k] - s / 60
 
     crit: dict[str, list[float]] = {"FW": [], "BW": []}
     for which, name, table in ((0, "FW", fw), (1, "BW", bw)):
@@ -283,3 +391,94 @@ def campbell(
             for i in np.nonzero(np.sign(g[:-1]) * np.sign(g[1:]) < 0)[0]:
                 crit[name].append(float(brentq(branch, speeds[i], speeds[i + 1], args=(k, which), xtol=1e-6)))
     return CampbellResult(speeds, fw, bw, crit)
+
+
+@dataclass(frozen=True)
+class CriticalSpeed:
+    """A damped critical speed: a forward mode's damped natural frequency equals the running speed there.
+
+    Attributes
+    ----------
+    speed_rpm : float
+        Where (rev/min; the frequency is ``speed_rpm / 60`` Hz).
+    mode : str
+        ``"FW1"``, ``"FW2"``, ...: the k-th forward mode in ascending frequency at that speed.
+    damping_ratio : float
+        That mode's damping ratio there (a heavily damped crossing shows little or no resonance peak).
+    """
+
+    speed_rpm: float
+    mode: str
+    damping_ratio: float
+
+    @property
+    def frequency_hz(self) -> float:
+        """The mode's damped natural frequency there, equal to the running speed (Hz)."""
+        return self.speed_rpm / 60
+
+
+def damped_critical_speeds(
+    rotor_or_model: Rotor | LinearModel,
+    speed_range_rpm: tuple[float, float],
+    model: str = "lmm",
+    journal: str | None = None,
+    n_grid: int = 60,
+) -> list[CriticalSpeed]:
+    """Speeds where a forward mode's damped natural frequency equals the running speed (the 1x crossings).
+
+    Modes are not tracked by number (with oil films, heavily damped journal modes overtake the others): the number
+    of forward modes below the 1x line is counted on ``n_grid`` geometrically spaced speeds of the range, and each
+    change is bisected to 1e-6 rev/min; the crossing mode is the forward one whose frequency is then within 1e-6 of
+    the running speed (a mode that only appears, its damping ratio falling below modal's 0.99, is not a crossing).
+    Oil films enter as ``journal`` says (:func:`modal`; for a rotor without stand-ins, every film linearised at each
+    speed's static equilibrium). Two crossings within one grid interval would be missed.
+
+    Returns
+    -------
+    list of CriticalSpeed
+        In ascending speed; empty if no forward mode crosses the 1x line in the range. ``mode`` is the rank of the
+        crossing mode among the forward modes at that speed (``"FW3"``: the third forward mode listed by
+        :func:`modal` there).
+
+    Examples
+    --------
+    The Jeffcott rotor on its two films: the disc's forward mode crosses 1x near 2,310 rev/min (listed after the two
+    heavily damped journal modes):
+
+    >>> from rotorlib import load_rotor
+    >>> cs = damped_critical_speeds(load_rotor("data/jeffcott_two_journals.toml"), (500, 6000))
+    >>> [(round(c.speed_rpm), c.mode, round(c.damping_ratio, 3)) for c in cs]
+    [(2310, 'FW3', 0.044)]
+    """
+    lo, hi = checks.pair(speed_range_rpm, "damped_critical_speeds", "speed_range_rpm", increasing=True, low=0,
+                         allowed="(low, high) in rev/min, 0 < low < high, finite")
+    if lo <= 0:
+        raise InputError(f"damped_critical_speeds: speed_range_rpm = {speed_range_rpm!r}: allowed: 0 < low < high")
+    n_grid = checks.positive_int(n_grid, "damped_critical_speeds", "n_grid", low=2)
+    m, how = _resolve(rotor_or_model, model, journal, "damped_critical_speeds")
+
+    def forward(s: float) -> tuple[np.ndarray, np.ndarray]:
+        r = _modal_at(m, how, s, "damped_critical_speeds")
+        fw = np.array([w == "FW" for w in r.whirl], dtype=bool)
+        return r.frequencies_hz[fw], r.damping_ratios[fw]
+
+    def below(s: float) -> int:
+        return int(np.sum(forward(s)[0] < s / 60))
+
+    grid = np.geomspace(lo, hi, n_grid)
+    counts = [below(s) for s in grid]
+    out = []
+    for i in np.flatnonzero(np.diff(counts) != 0):
+        a, b, na = grid[i], grid[i + 1], counts[i]
+        while b - a > 1e-6:
+            mid = 0.5 * (a + b)
+            if below(mid) == na:
+                a = mid
+            else:
+                b = mid
+        s = 0.5 * (a + b)
+        f, zeta = forward(s)
+        k = int(np.argmin(np.abs(f - s / 60))) if f.size else -1
+        if k >= 0 and abs(f[k] - s / 60) <= 1e-6 * s / 60:
+            out.append(CriticalSpeed(float(s), f"FW{k + 1}", float(zeta[k])))
+    return out

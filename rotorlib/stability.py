@@ -1,10 +1,11 @@
-"""Linearised stability of a rotor on its oil film: bearing coefficients, eigenvalues against speed, threshold speed,
+"""Linearised stability of a rotor on its oil films: bearing coefficients, eigenvalues against speed, threshold speed,
 and the classic stability chart of a rigid rotor on two short bearings.
 
-Linearised film
----------------
-About the static equilibrium (:func:`rotorlib.statics.static_equilibrium`) Capone's film force is, to first order,
-``F ~ F0 - K dq - C dq/dt`` with (:func:`rotorlib.bearings.short.linear_coefficients`)
+Linearised films
+----------------
+About the static equilibrium of all journals (:func:`rotorlib.statics.static_equilibrium`) each film's force is, to
+first order, ``F ~ F0 - K dq - C dq/dt`` with (its model's ``coefficients``; for Capone's short film
+:func:`rotorlib.bearings.short.linear_coefficients`)
 
 ``K = (sigma / c) k``  and  ``C = (sigma / (c omega)) c~``,
 
@@ -15,13 +16,14 @@ bearing those are closed forms of the eccentricity ratio alone (:func:`short_bea
 
 Rotor stability
 ---------------
-``K`` and ``C`` are added at the journal's translation DOFs of a model built with ``journal="oil"``, and the
-eigenvalues of ``M q'' + (Omega J + C_rotor + C) q' + (K_rotor + K) q = 0`` (:func:`rotorlib.modal.eigen`) decide
-the stability of the equilibrium: it is lost where the largest real part crosses zero (the threshold speed,
-:func:`threshold_speed`). This is the Hopf point of the equilibrium *without unbalance*; the static equilibrium
-does not depend on the unbalance, so both of the paper's loading conditions share it. With unbalance the rotor
-does not sit at the equilibrium but on a synchronous orbit whose own stability differs, which is why the transient
-onsets of the sweeps can lie far below (notebook 09).
+Every film's ``K`` and ``C`` (each with its own sigma, clearance and equilibrium) are added at its translation DOFs of
+a model built with ``journal="oil"``, the linear bearings tabulated against speed at that speed
+(:func:`journal_matrices`), and the eigenvalues of ``M q'' + (Omega J + C_rotor + C) q' + (K_rotor + K) q = 0``
+(:func:`rotorlib.modal.eigen`) decide the stability of the equilibrium: it is lost where the largest real part
+crosses zero (the threshold speed, :func:`threshold_speed`). This is the Hopf point of the equilibrium *without
+unbalance*; the static equilibrium does not depend on the unbalance, so both of the paper's loading conditions share
+it. With unbalance the rotor does not sit at the equilibrium but on a synchronous orbit whose own stability differs,
+which is why the transient onsets of the sweeps can lie far below (notebook 09).
 
 Rigid rotor on short bearings
 -----------------------------
@@ -48,13 +50,14 @@ import numpy as np
 from scipy.optimize import brentq
 
 from . import checks
-from .bearings.short import _ocvirk_load, linear_coefficients, ocvirk_equilibrium, sigma_of
+from .bearings import film_model
+from .bearings.short import _ocvirk_load, linear_coefficients, ocvirk_equilibrium
 from .cache import memoize
 from .description import JournalBearing, Point, Rotor, Section
 from .errors import InputError
-from .modal import ModalResult, eigen, modal
-from .model import LinearModel, build_model
-from .statics import StaticEquilibrium, static_equilibrium
+from .modal import ModalResult, _modes, _whirl_sense, eigen
+from .model import LinearModel
+from .statics import StaticEquilibrium, _model, static_equilibrium
 
 __all__ = [
     "BearingCoefficients",
@@ -81,11 +84,8 @@ RPM = math.pi / 30  # rad/s per rev/min
 
 
 def _oil_model(rotor: Rotor | LinearModel, model: str, where: str = "stability") -> LinearModel:
-    m = rotor if isinstance(checks.rotor(rotor, where), LinearModel) else build_model(rotor, model, "oil")
-    if m.rotor.journal is None or m.journal != "oil":
-        raise InputError(f"{m.rotor.name}: linearised stability needs a journal bearing with its oil film "
-                         "(a [journal] table, model built with journal='oil')")
-    return m
+    """The model with its oil films as films (any number; none for a rotor on linear bearings only)."""
+    return _model(rotor, model, where)
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -149,24 +149,26 @@ def short_bearing_coefficients(eccentricity) -> tuple[np.ndarray, np.ndarray]:
 
 @dataclass
 class BearingCoefficients:
-    """Linearised oil-film coefficients of the journal at its static equilibrium, against speed.
+    """Linearised oil-film coefficients of one journal at its static equilibrium, against speed.
 
     Attributes
     ----------
     speeds_rpm : ndarray
         ``(n,)``.
     eccentricity, attitude_deg : ndarray
-        Static eccentricity ratio and attitude angle (:class:`~rotorlib.statics.StaticEquilibrium`).
+        Static eccentricity ratio and attitude angle of this film (:class:`~rotorlib.statics.StaticEquilibrium`).
     load_n : ndarray
-        ``(n, 2)`` static load the rotor puts on the journal (N); the same at every speed.
+        ``(n, 2)`` static load this film carries (N); the same at every speed on two supports.
     sommerfeld : ndarray
-        Short-bearing load number ``sigma / W`` (= ``1 / |f|``).
+        Load number ``sigma / W`` (= ``1 / |f|``).
     k, c : ndarray
-        ``(n, 2, 2)`` dimensionless stiffness and damping over sigma
-        (:func:`rotorlib.bearings.short.linear_coefficients`):
+        ``(n, 2, 2)`` dimensionless stiffness and damping over sigma (the film model's ``coefficients``; for the
+        short film :func:`rotorlib.bearings.short.linear_coefficients`):
         rows force (x, y), columns displacement (velocity) (x, y).
     K, C : ndarray
         ``(n, 2, 2)`` the same in N/m and N s/m: ``K = (sigma / c) k``, ``C = (sigma / (c omega)) c``.
+    name : str
+        The film's name (``JournalBearing.name``).
     """
 
     speeds_rpm: np.ndarray
@@ -178,6 +180,7 @@ class BearingCoefficients:
     c: np.ndarray
     K: np.ndarray
     C: np.ndarray
+    name: str = ""
 
     @property
     def k_load(self) -> np.ndarray:
@@ -200,16 +203,31 @@ class BearingCoefficients:
         return rot("nij,njk,nlk->nil", Q, a, Q), rot("nij,njk,nlk->nil", Q, b, Q)
 
 
-def bearing_coefficients(rotor: Rotor | LinearModel, speeds_rpm, model: str = "lmm") -> BearingCoefficients:
-    """The eight stiffness and damping coefficients of the journal at its static equilibrium, at each speed.
+def _film_coefficients(m: LinearModel, eq: StaticEquilibrium, k: int, speed_rpm: float):
+    """Film ``k``'s dimensionless ``(k, c)`` at the equilibrium and its ``(K, C)`` in SI units."""
+    j = m.films[k]
+    f = film_model(j.model)
+    cl = j.clearance
+    omega = speed_rpm * RPM
+    sig = f.scale(j, omega)
+    kk, cc = f.coefficients(eq.positions[k, 0] / cl, eq.positions[k, 1] / cl)
+    return kk, cc, sig / cl * kk, sig / (cl * omega) * cc
+
+
+def bearing_coefficients(rotor: Rotor | LinearModel, speeds_rpm, model: str = "lmm",
+                         which: int | str | None = None) -> BearingCoefficients:
+    """The eight stiffness and damping coefficients of one journal at the static equilibrium, at each speed.
 
     Parameters
     ----------
     rotor
-        A description with a journal (built as ``model`` with the oil film) or a model built with ``journal="oil"``.
+        A description with oil films (built as ``model`` with them) or a model built with ``journal="oil"``.
     speeds_rpm
         Speeds (rev/min, > 0).
     model : {"lmm", "fem"}
+    which
+        The film (:meth:`rotorlib.description.Rotor.journal_index`: index, label or ``"node<k>"``); None for the
+        only film of a one-film rotor. The equilibrium is that of all films at once.
 
     Examples
     --------
@@ -220,11 +238,22 @@ def bearing_coefficients(rotor: Rotor | LinearModel, speeds_rpm, model: str = "l
     >>> k_cf, c_cf = bc.closed_form()
     >>> bool(np.allclose(bc.k_load, k_cf, rtol=0, atol=1e-9)), bool(np.allclose(bc.c_load, c_cf, rtol=0, atol=1e-9))
     (True, True)
+    >>> bearing_coefficients(load_rotor("data/jeffcott_two_journals.toml"), [3000], which="B").name
+    'B'
     """
     m = _oil_model(rotor, model, "bearing_coefficients")
     speeds = checks.speeds(speeds_rpm, "bearing_coefficients")
-    j = m.rotor.journal
-    cl = j.clearance
+    if not m.films:
+        raise InputError(f"{m.rotor.name}: bearing_coefficients: the rotor has no oil film: allowed: a rotor with "
+                         "one ([[bearings]] entry with model = 'short', or [journal])")
+    if which is None:
+        if len(m.films) > 1:
+            raise InputError(f"{m.rotor.name}: bearing_coefficients: which = None with {len(m.films)} oil films "
+                             f"({', '.join(j.name for j in m.films)}): allowed: which = an index, a label or "
+                             "'node<k>' (Rotor.journal_index)")
+        idx = 0
+    else:
+        idx = m.rotor.journal_index(which)
     n = speeds.size
     out = {name: np.empty(n) for name in ("e", "att", "som")}
     load = np.empty((n, 2))
@@ -234,20 +263,19 @@ def bearing_coefficients(rotor: Rotor | LinearModel, speeds_rpm, model: str = "l
     C = np.empty((n, 2, 2))
     for i, s in enumerate(speeds):
         eq = static_equilibrium(m, s)
-        k[i], c[i] = linear_coefficients(eq.x / cl, eq.y / cl)
-        omega = s * RPM
-        sig = sigma_of(j, omega)
-        K[i] = sig / cl * k[i]
-        C[i] = sig / (cl * omega) * c[i]
-        out["e"][i], out["att"][i], out["som"][i] = eq.eccentricity, eq.attitude_deg, eq.sommerfeld
-        load[i] = eq.load_n
-    return BearingCoefficients(speeds, out["e"], out["att"], load, out["som"], k, c, K, C)
+        k[i], c[i], K[i], C[i] = _film_coefficients(m, eq, idx, s)
+        out["e"][i], out["att"][i], out["som"][i] = eq.eccentricities[idx], eq.attitudes_deg[idx], eq.sommerfelds[idx]
+        load[i] = eq.loads_n[idx]
+    return BearingCoefficients(speeds, out["e"], out["att"], load, out["som"], k, c, K, C, m.films[idx].name)
 
 
 def journal_matrices(model: LinearModel, speed_rpm: float) -> tuple[np.ndarray, np.ndarray, StaticEquilibrium]:
-    """Film stiffness and damping as full ``(n_dof, n_dof)`` matrices at the journal DOFs, and the equilibrium.
+    """The speed-dependent stiffness and damping as full ``(n_dof, n_dof)`` matrices, and the static equilibrium.
 
-    Pass them to :func:`rotorlib.modal.modal` as ``extra_stiffness`` and ``extra_damping``.
+    Every oil film linearised at the static equilibrium of all journals at this speed, at its own translation DOFs
+    (``K_j = (sigma_j / c_j) k_j``, ``C_j = (sigma_j / (c_j Omega)) c_j``), plus the linear bearings tabulated
+    against speed at their coefficients there. ``model.K`` + these is the stiffness of the linearised rotor (pass
+    them to :func:`rotorlib.modal.modal` as ``extra_stiffness`` and ``extra_damping``).
 
     Examples
     --------
@@ -256,26 +284,39 @@ def journal_matrices(model: LinearModel, speed_rpm: float) -> tuple[np.ndarray, 
     >>> Kb, Cb, eq = journal_matrices(m, 3000)
     >>> Kb.shape, int(np.count_nonzero(Kb)), int(np.count_nonzero(Cb))
     ((20, 20), 4, 4)
+    >>> two = build_model(load_rotor("data/jeffcott_two_journals.toml"), "lmm", "oil")
+    >>> int(np.count_nonzero(journal_matrices(two, 3000)[0]))   # two films, 2x2 each
+    8
     """
     m = _oil_model(model, "lmm", "journal_matrices")
     speed_rpm = checks.speed_rpm(speed_rpm, "journal_matrices")
     eq = static_equilibrium(m, speed_rpm)
-    j = m.rotor.journal
-    cl = j.clearance
-    omega = speed_rpm * RPM
-    sig = sigma_of(j, omega)
-    k, c = linear_coefficients(eq.x / cl, eq.y / cl)
-    b = np.array(m.translation_dofs(j.node))
     Kb = np.zeros((m.n_dof, m.n_dof))
     Cb = np.zeros((m.n_dof, m.n_dof))
-    Kb[np.ix_(b, b)] = sig / cl * k
-    Cb[np.ix_(b, b)] = sig / (cl * omega) * c
+    for b in m.tabulated:
+        d = list(m.translation_dofs(b.node))
+        Kt, Ct = b.coefficients(speed_rpm)
+        Kb[np.ix_(d, d)] += Kt
+        Cb[np.ix_(d, d)] += Ct
+    for i, dofs in enumerate(m.film_dofs()):
+        d = list(dofs)
+        _, _, Kj, Cj = _film_coefficients(m, eq, i, speed_rpm)
+        Kb[np.ix_(d, d)] += Kj
+        Cb[np.ix_(d, d)] += Cj
     return Kb, Cb, eq
 
 
 # ---------------------------------------------------------------------------------------------------------------
 # 2. Linear stability of the whole rotor
 # ---------------------------------------------------------------------------------------------------------------
+
+
+def _linearised(m: LinearModel, speed_rpm: float):
+    """Eigenvalues and displacement eigenvectors of the linearised rotor, :func:`journal_matrices` and the equilibrium:
+    ``(lam, vec, Kb, Cb, eq)``."""
+    Kb, Cb, eq = journal_matrices(m, speed_rpm)
+    lam, vec = eigen(m.M, speed_rpm * RPM * m.J + m.C + Cb, m.K + Kb)
+    return lam, vec, Kb, Cb, eq
 
 
 def eigenvalues(rotor: Rotor | LinearModel, speed_rpm: float, model: str = "lmm") -> np.ndarray:
@@ -293,8 +334,7 @@ def eigenvalues(rotor: Rotor | LinearModel, speed_rpm: float, model: str = "lmm"
     """
     m = _oil_model(rotor, model, "eigenvalues")
     speed_rpm = checks.speed_rpm(speed_rpm, "eigenvalues")
-    Kb, Cb, _ = journal_matrices(m, speed_rpm)
-    lam, _ = eigen(m.M, speed_rpm * RPM * m.J + m.C + Cb, m.K + Kb)
+    lam = _linearised(m, speed_rpm)[0]
     order = np.lexsort((-lam.imag, -lam.real))
     return lam[order]
 
@@ -363,9 +403,8 @@ def linear_stability(rotor: Rotor | LinearModel, speed_rpm: float, model: str = 
     """
     m = _oil_model(rotor, model, "linear_stability")
     speed_rpm = checks.speed_rpm(speed_rpm, "linear_stability")
-    Kb, Cb, eq = journal_matrices(m, speed_rpm)
-    modes = modal(m, speed_rpm, extra_stiffness=Kb, extra_damping=Cb)
-    lam, _ = eigen(m.M, speed_rpm * RPM * m.J + m.C + Cb, m.K + Kb)
+    lam, _, Kb, Cb, eq = _linearised(m, speed_rpm)
+    modes = _modes(m, speed_rpm, m.K + Kb, m.C + Cb)
     lam = lam[lam.imag >= 0]
     top = lam[np.argmax(lam.real)]
     return LinearStability(float(speed_rpm), modes, complex(top), eq)
@@ -389,15 +428,28 @@ class StabilityMap:
         ``(n_speeds, n_modes)`` ``"FW"``, ``"BW"`` or ``"--"`` (empty string where NaN).
     growth_rate : ndarray
         Largest real part of all eigenvalues at each speed (1/s).
-    eccentricity : ndarray
-        Static eccentricity ratio at each speed.
+    eccentricities : ndarray
+        ``(n_speeds, m)`` static eccentricity ratio of each film at each speed (:attr:`eccentricity`: of the only
+        film of a one-film rotor).
+    names : tuple of str
+        The films' names.
     """
 
     speeds_rpm: np.ndarray
     eigenvalues: np.ndarray
     whirl: np.ndarray
     growth_rate: np.ndarray
-    eccentricity: np.ndarray
+    eccentricities: np.ndarray
+    names: tuple[str, ...] = ()
+
+    @property
+    def eccentricity(self) -> np.ndarray:
+        """Static eccentricity ratio of the only film at each speed (a rotor with several: :attr:`eccentricities`)."""
+        if len(self.names) != 1:
+            raise InputError(f"StabilityMap.eccentricity: the rotor has {len(self.names)} oil films "
+                             f"({', '.join(self.names) or 'none'}): allowed on a one-film rotor only; use "
+                             "eccentricities (one column per film, names)")
+        return self.eccentricities[:, 0]
 
     @property
     def frequencies_hz(self) -> np.ndarray:
@@ -413,7 +465,7 @@ class StabilityMap:
 
 def stability_map(rotor: Rotor | LinearModel, speeds_rpm, model: str = "lmm", n_modes: int = 6, *,
                   cache: bool = True) -> StabilityMap:
-    """Eigenvalues, log decrements and growth rate of the linearised rotor at each speed.
+    """Eigenvalues, log decrements and growth rate of the linearised rotor at each speed (every film linearised).
 
     For a description (not an assembled model) the map is kept on disk unless ``cache=False``
     (:func:`rotorlib.cache.memoize`, keyed by the inputs and the source of this module and what it imports).
@@ -435,15 +487,15 @@ def stability_map(rotor: Rotor | LinearModel, speeds_rpm, model: str = "lmm", n_
         lam = np.full((speeds.size, n_modes), np.nan + 0j)
         whirl = np.full((speeds.size, n_modes), "", dtype=object)
         growth = np.empty(speeds.size)
-        ecc = np.empty(speeds.size)
+        ecc = np.empty((speeds.size, len(m.films)))
         for i, s in enumerate(speeds):
             ls = linear_stability(m, s)
             k = min(n_modes, len(ls.modes.eigenvalues))
             lam[i, :k] = ls.modes.eigenvalues[:k]
             whirl[i, :k] = ls.modes.whirl[:k]
             growth[i] = ls.growth_rate
-            ecc[i] = ls.equilibrium.eccentricity
-        return StabilityMap(speeds, lam, whirl, growth, ecc)
+            ecc[i] = ls.equilibrium.eccentricities
+        return StabilityMap(speeds, lam, whirl, growth, ecc, tuple(j.name for j in m.films))
 
     # a map from a description is kept on disk (rotorlib.cache.memoize); an assembled model may have been edited
     key = {"rotor": m.rotor.to_dict(), "model": m.kind, "speeds_rpm": speeds.tolist(), "n_modes": n_modes}
@@ -459,39 +511,70 @@ class Threshold:
     speed_rpm : float
         Threshold speed (the real part crosses zero; root to 1e-3 rev/min).
     whirl_hz : float
-        Frequency of the mode that goes unstable, there.
+        Damped frequency there of the eigenvalue whose real part crosses zero (the root of the growth rate searched:
+        of all eigenvalues, or of those in ``band_hz``).
     whirl_ratio : float
         ``whirl_hz / (speed / 60)``.
     whirl : str
-        Its whirl sense, ``"FW"`` or ``"BW"``.
-    eccentricity, attitude_deg, sommerfeld : float
-        Journal equilibrium there (:class:`~rotorlib.statics.StaticEquilibrium`).
+        Its whirl sense, ``"FW"`` or ``"BW"`` (``"--"`` for a real eigenvalue: a divergence, not a whirl).
+    eccentricities, attitudes_deg, sommerfelds : tuple of float
+        Each film's equilibrium there (:class:`~rotorlib.statics.StaticEquilibrium`), in the order of ``names``;
+        :attr:`eccentricity`, :attr:`attitude_deg`, :attr:`sommerfeld` give the only film's of a one-film rotor.
+    names : tuple of str
+        The films' names.
     """
 
     speed_rpm: float
     whirl_hz: float
     whirl_ratio: float
     whirl: str
-    eccentricity: float
-    attitude_deg: float
-    sommerfeld: float
+    eccentricities: tuple[float, ...]
+    attitudes_deg: tuple[float, ...]
+    sommerfelds: tuple[float, ...]
+    names: tuple[str, ...]
+
+    def _one(self, what: str, values: tuple[float, ...]) -> float:
+        if len(self.names) != 1:
+            raise InputError(f"Threshold.{what}: the rotor has {len(self.names)} oil films "
+                             f"({', '.join(self.names) or 'none'}): allowed on a one-film rotor only; use "
+                             "eccentricities, attitudes_deg, sommerfelds (in the order of names)")
+        return values[0]
+
+    @property
+    def eccentricity(self) -> float:
+        """Eccentricity ratio of the only film at the threshold."""
+        return self._one("eccentricity", self.eccentricities)
+
+    @property
+    def attitude_deg(self) -> float:
+        """Attitude angle of the only film at the threshold (deg)."""
+        return self._one("attitude_deg", self.attitudes_deg)
+
+    @property
+    def sommerfeld(self) -> float:
+        """Load number of the only film at the threshold."""
+        return self._one("sommerfeld", self.sommerfelds)
 
 
-def _band_rate(m: LinearModel, speed_rpm: float, band_hz: tuple[float, float] | None) -> float:
-    """Largest real part among all eigenvalues, or among the underdamped ones whose frequency is in the band.
+def _crossing(m: LinearModel, speed_rpm: float, band_hz: tuple[float, float] | None):
+    """The eigenvalue (Im >= 0) of largest real part, among all or among the underdamped ones in the band, with its
+    displacement eigenvector and the equilibrium: what the threshold search follows, and so what it reports.
 
-    One eigen-decomposition per call (the root search calls it often; :func:`linear_stability` does two).
+    One eigen-decomposition per call (the root search calls it often).
     """
-    lam = eigenvalues(m, speed_rpm)
+    lam, vec, _, _, eq = _linearised(m, speed_rpm)
     if band_hz is None:
-        return float(lam[0].real)
-    f = lam.imag / (2 * np.pi)
-    zeta = -lam.real / np.abs(lam)
-    sel = (f >= band_hz[0]) & (f <= band_hz[1]) & (zeta < 0.99)
-    if not sel.any():
-        raise InputError(f"threshold_speed: no mode between {band_hz[0]:g} and {band_hz[1]:g} Hz at "
-                         f"{speed_rpm:g} rev/min: allowed: a band that holds a mode at every speed searched")
-    return float(lam[sel].real.max())
+        sel = lam.imag >= 0  # a real eigenvalue has Im exactly 0; a pair's members share their real part
+    else:
+        f = lam.imag / (2 * np.pi)
+        zeta = -lam.real / np.abs(lam)
+        sel = (f >= band_hz[0]) & (f <= band_hz[1]) & (zeta < 0.99)
+        if not sel.any():
+            raise InputError(f"threshold_speed: no mode between {band_hz[0]:g} and {band_hz[1]:g} Hz at "
+                             f"{speed_rpm:g} rev/min: allowed: a band that holds a mode at every speed searched")
+    idx = np.flatnonzero(sel)
+    i = int(idx[np.argmax(lam[idx].real)])
+    return complex(lam[i]), vec[:, i], eq
 
 
 def threshold_speed(
@@ -505,10 +588,13 @@ def threshold_speed(
 ) -> Threshold | None:
     """First speed of a range where the linearised rotor becomes unstable (a real part crosses zero upwards).
 
+    Every oil film is linearised at the static equilibrium of all journals at each speed searched
+    (:func:`journal_matrices`); a rotor on linear bearings only (cross-coupled or tabulated ones) works as well.
+
     Parameters
     ----------
     rotor
-        A description with a journal, or a model built with ``journal="oil"``.
+        A description, or a model built with ``journal="oil"``.
     speed_range_rpm
         Searched range (rev/min); scanned on ``n_grid`` geometrically spaced speeds, then the first sign change is
         refined by Brent's method.
@@ -524,8 +610,9 @@ def threshold_speed(
     Returns
     -------
     Threshold or None
-        None if the growth rate stays negative over the whole range. For a description (not an assembled model)
-        the result is kept on disk unless ``cache=False``.
+        None if the growth rate stays negative over the whole range. Its whirl frequency and sense are those of the
+        eigenvalue whose real part is the root found. For a description (not an assembled model) the result is kept
+        on disk unless ``cache=False``.
 
     Examples
     --------
@@ -546,7 +633,7 @@ def threshold_speed(
 
     def compute() -> Threshold | None:
         def rate(s: float) -> float:
-            return _band_rate(m, s, band_hz)
+            return _crossing(m, s, band_hz)[0].real
 
         grid = np.geomspace(lo, hi, max(int(n_grid), 2))
         g = np.array([rate(s) for s in grid])
@@ -558,18 +645,11 @@ def threshold_speed(
             return None
         i = int(up[0])
         s = float(brentq(rate, grid[i], grid[i + 1], xtol=1e-3, rtol=1e-12))
-        ls = linear_stability(m, s)
-        lam_m = ls.modes.eigenvalues
-        if band_hz is None:
-            j = int(np.argmin(np.abs(lam_m - ls.least_stable)))
-        else:
-            f = ls.modes.frequencies_hz
-            idx = np.flatnonzero((f >= band_hz[0]) & (f <= band_hz[1]))
-            j = int(idx[np.argmax(lam_m[idx].real)])
-        lam = complex(lam_m[j])
+        lam, v, eq = _crossing(m, s, band_hz)
         f = lam.imag / (2 * np.pi)
-        eq = ls.equilibrium
-        return Threshold(s, f, f / (s / 60), ls.modes.whirl[j], eq.eccentricity, eq.attitude_deg, eq.sommerfeld)
+        whirl = _whirl_sense(v, m.n_nodes) if lam.imag > 0 else "--"
+        return Threshold(s, f, f / (s / 60), whirl, tuple(float(e) for e in eq.eccentricities),
+                         tuple(float(a) for a in eq.attitudes_deg), tuple(float(x) for x in eq.sommerfelds), eq.names)
 
     # kept on disk for a description, like stability_map (an assembled model may have been edited)
     key = {"rotor": m.rotor.to_dict(), "model": m.kind, "range": [lo, hi], "band_hz": band_hz,
@@ -762,7 +842,7 @@ def rigid_rotor_model(journal: JournalBearing, mass: float, gravity: float = 9.8
                   density=0.0, elements=1, lmm=True)
     unb = (Unbalance(1, float(me), 0.0),) if me > 0 else ()
     rotor = Rotor(name=name, sections=(sec,), points=(Point(1, float(mass), jd, 0.0, "rigid rotor"),),
-                  journal=jb, unbalances=unb, gravity=float(gravity))
+                  journals=(jb,), unbalances=unb, gravity=float(gravity))
     w_rot, zeta_rot = 1e4, 2.0
     M = np.diag([mass, jd, mass, jd])
     K = np.diag([0.0, jd * w_rot**2, 0.0, jd * w_rot**2])
