@@ -259,8 +259,8 @@ def modal(
     >>> [round(float(f), 2) for f in r.frequencies_hz[:4]], r.whirl[:4]
     ([13.59, 13.97, 40.07, 46.91], ['BW', 'FW', 'BW', 'FW'])
     >>> jeff = modal(load_rotor("data/jeffcott_two_journals.toml"), 3000)   # no stand-ins: films linearised
-    >>> jeff.whirl[:2], [round(float(f), 1) for f in jeff.frequencies_hz[:2]]
-    (['BW', 'FW'], [22.7, 24.6])
+    >>> [(round(float(f), 1), w) for f, w in zip(jeff.frequencies_hz[:4], jeff.whirl[:4])]   # journals, then disc
+    [(26.4, 'FW'), (28.2, 'FW'), (37.7, 'FW'), (39.5, 'BW')]
     """
     speed_rpm = checks.speed_rpm(speed_rpm, "modal", zero=True)
     extras = extra_stiffness is not None or extra_damping is not None

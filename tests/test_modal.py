@@ -242,11 +242,12 @@ def test_unbalance_excites_the_forward_branch(kind):
 
 
 def without_bearing_dampers(rotor):
-    j = rotor.journal
-    if j is not None and j.spring is not None:
-        j = dataclasses.replace(j, spring=dataclasses.replace(j.spring, cxx=0.0, cyy=0.0))
+    journals = tuple(
+        dataclasses.replace(j, spring=dataclasses.replace(j.spring, cxx=0.0, cyy=0.0)) if j.spring is not None else j
+        for j in rotor.journals
+    )
     return rotor.replace(
-        bearings=tuple(dataclasses.replace(b, cxx=0.0, cyy=0.0) for b in rotor.bearings), journal=j
+        bearings=tuple(dataclasses.replace(b, cxx=0.0, cyy=0.0) for b in rotor.bearings), journals=journals
     )
 
 

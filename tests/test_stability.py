@@ -231,5 +231,7 @@ def test_rigid_inputs_are_checked(rig):
         rigid_rotor_threshold(1.0)
     with pytest.raises(InputError, match="mass"):
         rigid_rotor_model(rig.journal, -1.0)
-    with pytest.raises(InputError, match="journal bearing"):
-        linear_stability(rl.load_rotor("data/case1_friswell.toml"), 3000.0)
+    with pytest.raises(InputError, match="no oil film"):
+        bearing_coefficients(rl.load_rotor("data/case1_friswell.toml"), [3000.0])
+    with pytest.raises(InputError, match="journal='spring'"):
+        linear_stability(rl.build_model(rig, "lmm", "spring"), 3000.0)

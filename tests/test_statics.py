@@ -58,14 +58,21 @@ def test_locus_rises_towards_the_centre_with_speed(rig):
     assert np.all((0 < e) & (e < 1)) and np.all((0 < a) & (a < 90))
 
 
-def test_needs_a_journal_and_a_positive_speed(rig):
+def test_needs_a_positive_speed_and_solves_a_rotor_without_films(rig):
     with pytest.raises(InputError, match="allowed: a speed > 0"):
         static_equilibrium(rig, 0.0)
-    with pytest.raises(InputError, match="journal bearing"):
-        static_equilibrium(rl.load_rotor("data/case1_friswell.toml"), 1000.0)
+    # linear bearings only: K q = F directly, no film arrays (1e-12 of the weight); the one-film fields refuse
+    case1 = rl.load_rotor("data/case1_friswell.toml")
+    m = rl.build_model(case1, "fem")
+    eq = static_equilibrium(m, 1000.0)
+    assert eq.names == () and eq.iterations == 0
+    assert np.max(np.abs(m.K @ eq.q - m.static_force())) < 1e-12 * np.abs(m.static_force()).sum()
+    with pytest.raises(InputError, match="per-film arrays"):
+        _ = eq.eccentricity
 
 
 def test_unsupported_rotor_is_refused(rig):
     floating = rig.replace(bearings=())
-    with pytest.raises(InputError, match="at least one linear bearing"):
+    with pytest.raises(InputError, match="unsupported with the films held") as e:
         static_equilibrium(floating, 3000.0)
+    assert "\n" not in str(e.value) and "allowed" in str(e.value)
