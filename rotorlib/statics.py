@@ -143,7 +143,8 @@ def _model(rotor: Rotor | LinearModel, model: str, where: str) -> LinearModel:
     return m
 
 
-def static_equilibrium(rotor: Rotor | LinearModel, speed_rpm: float, model: str = "lmm") -> StaticEquilibrium:
+def static_equilibrium(rotor: Rotor | LinearModel, speed_rpm: float, model: str = "lmm", *,
+                       contact_eccentricity: float = 1.0) -> StaticEquilibrium:
     """Static equilibrium of the rotor at a speed: every oil film at once, under gravity and the static loads.
 
     Parameters
@@ -154,11 +155,15 @@ def static_equilibrium(rotor: Rotor | LinearModel, speed_rpm: float, model: str 
     speed_rpm
         Shaft speed (rev/min, > 0: at rest a plain bearing has no film to carry the load).
     model : {"lmm", "fem"}
+    contact_eccentricity
+        Eccentricity ratio counted as contact (0 < value <= 1; default 1, the wall itself: the film carries any
+        finite load at some e < 1, so only a load needing e to round to 1 fails). The integrators' limit
+        (:data:`rotorlib.newmark.CONTACT_ECCENTRICITY`, 0.99) refuses equilibria they could not start from.
 
     Raises
     ------
     ContactError
-        If a film's equilibrium reaches its bearing wall (the error names the film's node).
+        If a film's equilibrium reaches ``contact_eccentricity`` (the error names the film's node).
     InputError
         If the rotor is not held in every direction with its films held, or the Newton iteration fails.
 
@@ -173,6 +178,7 @@ def static_equilibrium(rotor: Rotor | LinearModel, speed_rpm: float, model: str 
     (('A', 'B'), True)
     """
     speed_rpm = checks.speed_rpm(speed_rpm, "static_equilibrium")
+    limit = checks.contact_eccentricity(contact_eccentricity, "static_equilibrium")
     m = _model(rotor, model, "static_equilibrium")
     K, F = m.K_at(speed_rpm), m.static_force()
     films = m.films
@@ -203,7 +209,7 @@ def static_equilibrium(rotor: Rotor | LinearModel, speed_rpm: float, model: str 
             try:
                 z[2 * k : 2 * k + 2] = f.equilibrium_guess(W[k] / sig[k], angle[k])
             except InputError:  # the load would need e/c = 1 even on a film alone: the journal is on the wall
-                raise ContactError(1.0, speed_rpm, clearance_m=j.clearance, node=j.node) from None
+                raise ContactError(1.0, speed_rpm, clearance_m=j.clearance, node=j.node, limit=limit) from None
 
     def residual(z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         R = S @ (z * cvec) - P
@@ -231,15 +237,16 @@ def static_equilibrium(rotor: Rotor | LinearModel, speed_rpm: float, model: str 
     else:
         e = np.hypot(z[0::2], z[1::2])
         k = int(np.argmax(e))
-        if e[k] > 1 - 1e-6:  # driven against the wall: the film cannot carry its load
-            raise ContactError(float(e[k]), speed_rpm, clearance_m=films[k].clearance, node=films[k].node)
+        if e[k] > min(limit, 1 - 1e-6):  # driven against the wall: the film cannot carry its load
+            raise ContactError(float(e[k]), speed_rpm, clearance_m=films[k].clearance, node=films[k].node,
+                               limit=limit)
         raise InputError(f"{m.rotor.name}: static equilibrium at {speed_rpm} rev/min did not converge "
                          f"(residual {np.abs(residual(z)[0]).max():.3g} N)")
     zz = z.reshape(nf, 2)
     e = np.hypot(zz[:, 0], zz[:, 1])
     for k, j in enumerate(films):
-        if e[k] >= 1:
-            raise ContactError(float(e[k]), speed_rpm, clearance_m=j.clearance, node=j.node)
+        if e[k] >= limit:
+            raise ContactError(float(e[k]), speed_rpm, clearance_m=j.clearance, node=j.node, limit=limit)
     qb = z * cvec
     q = np.zeros(m.n_dof)
     q[b] = qb
