@@ -394,3 +394,91 @@ def test_rayleigh_coefficients_refuses_equal_frequencies():
     with pytest.raises(InputError, match="two distinct positive frequencies") as e:
         rayleigh_coefficients(10.0, 10.0, 0.02, 0.04)
     one_line_error(e)
+
+
+# --------------------------------------------------------------------------------------------------
+# Oil films: stand-ins, linearised films, films left out; damped critical speeds
+# --------------------------------------------------------------------------------------------------
+
+JEFFCOTT = load_rotor("data/jeffcott_two_journals.toml")
+
+
+def test_rig_default_takes_the_stand_in_as_before():
+    """Every film of the rig has a stand-in, so the default is journal='spring': the paper's 28.6 and 105 Hz at
+    rest (Sect. 2; 0.5 %: the inferred geometry was fitted to them) and exactly the explicit 'spring' modes."""
+    rig = load_rotor("data/rig.toml")
+    default, spring = modal(rig, 0), modal(rig, 0, journal="spring")
+    assert np.array_equal(default.eigenvalues, spring.eigenvalues)
+    np.testing.assert_allclose(default.frequencies_hz[[0, 2]], [28.6, 105.0], rtol=5e-3)
+    np.testing.assert_array_equal(modal(rig, 3000).eigenvalues, modal(rig, 3000, journal="spring").eigenvalues)
+
+
+def test_linearised_films_are_linear_stabilitys_modes():
+    """journal='linearised' (the default for the Jeffcott rotor, which has no stand-in) gives the modes of
+    rotorlib.stability.linear_stability at that speed: the same matrices, 1e-12."""
+    from rotorlib.stability import linear_stability
+
+    rig = load_rotor("data/rig.toml")
+    for rotor, s in ((rig, 6000.0), (JEFFCOTT, 3000.0)):
+        r = modal(rotor, s, journal="linearised")
+        ls = linear_stability(rotor, s)
+        np.testing.assert_allclose(r.eigenvalues, ls.modes.eigenvalues, rtol=1e-12)
+        assert r.whirl == ls.modes.whirl
+    np.testing.assert_array_equal(modal(JEFFCOTT, 3000.0).eigenvalues,
+                                  modal(JEFFCOTT, 3000.0, journal="linearised").eigenvalues)
+    c = campbell(JEFFCOTT, [1000.0, 3000.0, 5000.0], n_modes=2)  # FW/BW tagged with the films linearised
+    assert c.forward_hz.shape == c.backward_hz.shape == (3, 2)
+
+
+def test_films_left_out_are_warned_about():
+    """journal='oil' leaves the films out of K and C: the result comes with a FilmsLeftOutWarning naming the films,
+    the consequence and the alternatives (modal, campbell and unbalance_response alike); a model built with the
+    films as forces and the caller's own film matrices given is not warned about."""
+    from rotorlib.modal import FilmsLeftOutWarning
+    from rotorlib.response import unbalance_response
+
+    rig = load_rotor("data/rig.toml")
+    with pytest.warns(FilmsLeftOutWarning, match="journal at node 5.*without those supports.*linearised") as rec:
+        modal(rig, 3000, journal="oil")
+    assert "\n" not in str(rec[0].message)
+    with pytest.warns(FilmsLeftOutWarning, match="A, B"):
+        campbell(JEFFCOTT, [0.0, 1000.0], journal="oil", n_modes=1)
+    with pytest.warns(FilmsLeftOutWarning):
+        unbalance_response(rig, [1000.0], ["x4"], journal="oil")
+    oil = build_model(rig, "lmm", "oil")
+    extra = np.zeros_like(oil.K)
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        modal(oil, 3000, extra_stiffness=extra)
+
+
+def test_journal_modes_that_contradict_the_model_are_refused():
+    rig = load_rotor("data/rig.toml")
+    with pytest.raises(InputError, match="journal='spring'") as e:
+        modal(build_model(rig, "lmm", "spring"), 3000, journal="linearised")
+    one_line_error(e)
+    with pytest.raises(InputError, match="journal='oil'") as e:
+        modal(build_model(rig, "lmm", "oil"), 3000, journal="spring")
+    one_line_error(e)
+    with pytest.raises(InputError, match="allowed: one of"):
+        modal(rig, 3000, journal="film")
+
+
+def test_damped_critical_speeds_are_campbells_forward_crossings():
+    """Counting forward modes below 1x and bisecting finds campbell's forward crossings (brentq on tracked
+    branches), 1e-6 relative, with their mode numbers; on the Jeffcott rotor the crossing mode's damped frequency
+    is the running speed (1e-6) and it is the disc's lightly damped mode (zeta < 0.1), not a journal mode."""
+    from rotorlib.modal import damped_critical_speeds
+
+    fw = campbell(CASE1, np.linspace(0, 6000, 61)).critical_speeds_rpm["FW"]
+    cs = damped_critical_speeds(CASE1, (100.0, 6000.0))
+    np.testing.assert_allclose([c.speed_rpm for c in cs], sorted(fw), rtol=1e-6)
+    assert [c.mode for c in cs] == ["FW1", "FW2"]
+    (jc,) = damped_critical_speeds(JEFFCOTT, (500.0, 6000.0))
+    r = modal(JEFFCOTT, jc.speed_rpm)
+    k = [i for i, w in enumerate(r.whirl) if w == "FW"][int(jc.mode[2:]) - 1]
+    assert r.frequencies_hz[k] == pytest.approx(jc.frequency_hz, rel=1e-6) and jc.damping_ratio < 0.1
+    with pytest.raises(InputError, match="speed_range_rpm"):
+        damped_critical_speeds(CASE1, (0.0, 1000.0))

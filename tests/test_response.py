@@ -56,3 +56,29 @@ def test_bad_inputs():
         unbalance_response(rotor, [100.0], ["x9"])
     with pytest.raises(InputError, match="allowed: x2"):
         unbalance_response(rotor, [100.0], ["x2"]).amplitude("y2")
+
+
+def test_linearised_films_equal_linear_bearings_with_their_coefficients():
+    """On the Jeffcott rotor (two films, no stand-in) the response with the films linearised at a speed equals the
+    response of the same rotor on two linear bearings carrying those films' eight coefficients there
+    (rotorlib.stability.bearing_coefficients): 1e-9 relative to the largest amplitude (the same matrices, one built
+    by the description, one by the linearisation)."""
+    import dataclasses
+
+    from rotorlib.description import LinearBearing
+    from rotorlib.stability import bearing_coefficients
+
+    jeff = rl.load_rotor("data/jeffcott_two_journals.toml")
+    for s in (2000.0, 3500.0):
+        r = unbalance_response(jeff, [s], ["x1", "y1", "x2", "y2"])
+        lin = []
+        for j in jeff.journals:
+            bc = bearing_coefficients(jeff, [s], which=j.label)
+            K, C = bc.K[0], bc.C[0]
+            lin.append(LinearBearing(node=j.node, kxx=K[0, 0], kxy=K[0, 1], kyx=K[1, 0], kyy=K[1, 1],
+                                     cxx=C[0, 0], cxy=C[0, 1], cyx=C[1, 0], cyy=C[1, 1]))
+        linear = dataclasses.replace(jeff, journals=(), bearings=tuple(lin))
+        ref = unbalance_response(linear, [s], ["x1", "y1", "x2", "y2"])
+        np.testing.assert_allclose(r.Q, ref.Q, rtol=0, atol=1e-9 * np.abs(ref.Q).max())
+    with pytest.raises(InputError, match="speeds > 0"):
+        unbalance_response(jeff, [0.0, 1000.0], ["x2"])

@@ -133,6 +133,26 @@ def test_threshold_is_where_the_growth_rate_changes_sign(rig):
     assert th2.speed_rpm > th.speed_rpm and 60 < th2.whirl_hz < 150
 
 
+@pytest.mark.parametrize("band", [None, (60.0, 150.0)])
+def test_threshold_whirl_is_the_eigenvalue_crossing_zero(rig, band):
+    """The reported whirl frequency is that of the eigenvalue whose real part crosses zero at the threshold.
+
+    2 rev/min on either side of the root, the eigenvalue nearest to i 2 pi whirl_hz has a real part of the sign
+    the crossing says, and its frequency is whirl_hz within 1e-3 (an eigenvalue moves ~1e-4 Hz per rev/min here).
+    With a band, the crossing mode lies in it. A mode of another frequency would fail: the next forward mode of the
+    rig is 40 % away at the first threshold.
+    """
+    th = threshold_speed(rig, band_hz=band)
+    target = 2j * np.pi * th.whirl_hz
+    for ds, sign in ((-2.0, -1), (2.0, 1)):
+        lam = eigenvalues(rig, th.speed_rpm + ds)
+        i = int(np.argmin(np.abs(lam - target)))
+        assert np.sign(lam[i].real) == sign
+        assert lam[i].imag / (2 * np.pi) == pytest.approx(th.whirl_hz, rel=1e-3)
+    if band is not None:
+        assert band[0] < th.whirl_hz < band[1]
+
+
 def test_threshold_none_when_stable_and_refused_when_unstable(rig):
     assert threshold_speed(rig, (300.0, 5000.0), n_grid=8) is None
     with pytest.raises(InputError, match="already unstable"):
