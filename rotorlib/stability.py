@@ -637,6 +637,13 @@ def threshold_speed(
 
         grid = np.geomspace(lo, hi, max(int(n_grid), 2))
         g = np.array([rate(s) for s in grid])
+        # an undamped mode's real part is round-off (~1e-16 of the largest eigenvalue, of either sign): neither
+        # stable nor unstable, so no threshold can be told from it
+        scale = float(np.abs(eigenvalues(m, lo)).max())
+        if abs(g[0]) <= 1e-12 * scale:
+            raise InputError(f"threshold_speed: {m.rotor.name} is neutrally stable at {lo:g} rev/min (largest real "
+                             f"part {g[0]:.3g} 1/s, round-off of eigenvalues up to {scale:.3g} 1/s: an undamped "
+                             "mode): allowed: a rotor whose modes are damped (bearing dampers, [damping], oil films)")
         if g[0] >= 0:
             raise InputError(f"threshold_speed: {m.rotor.name} is already unstable at {lo:g} rev/min: "
                              "allowed: a range starting where the equilibrium is stable")

@@ -411,7 +411,8 @@ def argument_probes() -> Iterator[Probe]:
     yield from _rotor_probes("modal", lambda fx, v: rl.modal(v, 3000))
     yield from _speed_probes("modal", lambda fx, v: rl.modal(fx.rig, v), zero_ok=True)
     yield from _choice_probes("modal", "model", lambda fx, v: rl.modal(fx.rig, 3000, model=v))
-    yield from _choice_probes("modal", "journal", lambda fx, v: rl.modal(fx.rig, 3000, journal=v))
+    yield from _choice_probes("modal", "journal", lambda fx, v: rl.modal(fx.rig, 3000, journal=v),
+                              bad=("xyz", 1, "LMM"))  # None: the default (stand-ins or films linearised)
     for what, v in (("wrong shape", np.eye(3)), ("a string", "K"), ("NaN", np.full((20, 20), np.nan))):
         yield Probe("args", f"modal: extra_stiffness {what}", lambda fx, v=v: rl.modal(fx.rig, 3000, extra_stiffness=v),
                     "error", ("extra_stiffness",))
@@ -451,8 +452,8 @@ def argument_probes() -> Iterator[Probe]:
     yield from _rotor_probes("static_equilibrium", lambda fx, v: rl.static_equilibrium(v, 3000))
     yield from _speed_probes("static_equilibrium", lambda fx, v: rl.static_equilibrium(fx.rig, v), zero_ok=False)
     yield from _choice_probes("static_equilibrium", "model", lambda fx, v: rl.static_equilibrium(fx.rig, 3000, v))
-    yield Probe("args", "static_equilibrium: rotor without a journal",
-                lambda fx: rl.static_equilibrium(fx.case1, 3000), "error", ("journal",))
+    yield Probe("args", "static_equilibrium: rotor on no bearing",
+                lambda fx: rl.static_equilibrium(fx.case1.replace(bearings=()), 3000), "error", ("bearings",))
 
     # integrate
     yield from _rotor_probes("integrate", lambda fx, v: _quick_integrate(fx, rotor=v))
@@ -587,7 +588,8 @@ def argument_probes() -> Iterator[Probe]:
                     lambda fx, v=v: unbalance_response(fx.rig, [1000.0, 2000.0], v), "either", ("dof",))
     yield from _rotor_probes("unbalance_response", lambda fx, v: unbalance_response(v, [1000.0], ["x4"]))
     yield from _choice_probes("unbalance_response", "journal",
-                              lambda fx, v: unbalance_response(fx.rig, [1000.0], ["x4"], journal=v))
+                              lambda fx, v: unbalance_response(fx.rig, [1000.0], ["x4"], journal=v),
+                              bad=("xyz", 1, "LMM"))  # None: the default (stand-ins or films linearised)
 
     # stability
     yield from _rotor_probes("threshold_speed", lambda fx, v: stability.threshold_speed(v))
@@ -601,8 +603,8 @@ def argument_probes() -> Iterator[Probe]:
     yield from _int_probes("threshold_speed", "n_grid",
                            lambda fx, v: stability.threshold_speed(fx.rig, (300.0, 20000.0), n_grid=v),
                            bad=(0, -3, "40", None, 4.5))
-    yield Probe("args", "threshold_speed: rotor without a journal", lambda fx: stability.threshold_speed(fx.case1),
-                "error", ("journal",))
+    yield Probe("args", "threshold_speed: undamped rotor", lambda fx: stability.threshold_speed(fx.case1),
+                "error", ("damped",))
     yield Probe("valid", "threshold_speed: numpy range", lambda fx: stability.threshold_speed(
         fx.rig, np.array([300, 20000]), n_grid=np.int64(12)), "fine")
     yield from _speeds_probes("stability_map", lambda fx, v: stability.stability_map(fx.rig, v, n_modes=2))
