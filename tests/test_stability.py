@@ -159,6 +159,18 @@ def test_threshold_none_when_stable_and_refused_when_unstable(rig):
         threshold_speed(rig, (12000.0, 16000.0), n_grid=4)
 
 
+def test_undamped_rotor_has_no_threshold_to_find():
+    """Case 1 has no damping: its real parts are round-off (~1e-12 1/s against eigenvalues of ~1e4 1/s) of either
+    sign, so threshold_speed refuses it with a line that says so rather than calling it "already unstable"; its
+    eigenvalues are still given (a rotor on linear bearings only)."""
+    case1 = rl.load_rotor("data/case1_friswell.toml")
+    with pytest.raises(InputError, match="neutrally stable.*undamped") as e:
+        threshold_speed(case1, cache=False)
+    assert "\n" not in str(e.value)
+    lam = eigenvalues(case1, 3000.0)
+    assert np.abs(lam.real).max() < 1e-12 * np.abs(lam).max()
+
+
 def test_stability_map_agrees_with_single_speeds(rig):
     sm = stability_map(rig, [3000.0, 12000.0], n_modes=4)
     for i, s in enumerate((3000.0, 12000.0)):
