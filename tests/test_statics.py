@@ -76,3 +76,44 @@ def test_unsupported_rotor_is_refused(rig):
     with pytest.raises(InputError, match="unsupported with the films held") as e:
         static_equilibrium(floating, 3000.0)
     assert "\n" not in str(e.value) and "allowed" in str(e.value)
+
+
+def _three_films():
+    """The Jeffcott rotor with a third film at the disc: the shaft is then statically indeterminate (S != 0), so the
+    films share the weight through the shaft's bending and each film's start (its share with the films held) is not
+    its equilibrium."""
+    import tomllib
+
+    data = tomllib.loads(open("data/jeffcott_two_journals.toml").read())
+    data["bearings"].append({**data["bearings"][0], "z": 0.5, "label": "C"})
+    return rl.rotor_from_dict(data)
+
+
+@pytest.mark.parametrize("rotor_name", ["jeffcott", "three films"])
+@pytest.mark.parametrize("model", ["lmm", "fem"])
+def test_several_films_full_static_residual_vanishes(rotor_name, model):
+    """K q = F_static + sum of the films' forces at every DOF, all films solved at once: 1e-9 of the weight. The
+    films together carry the whole weight (1e-9), and each film's reported load is what its film pushes back."""
+    rotor = rl.load_rotor("data/jeffcott_two_journals.toml") if rotor_name == "jeffcott" else _three_films()
+    m = rl.build_model(rotor, model, "oil")
+    eq = static_equilibrium(m, 3000.0)
+    film = np.zeros(m.n_dof)
+    for k, (j, (ix, iy)) in enumerate(zip(rotor.journals, m.film_dofs(), strict=True)):
+        c = j.clearance
+        fx, fy = capone_force(eq.positions[k, 0] / c, eq.positions[k, 1] / c, 0.0, 0.0)
+        f = sigma_of(j, 3000.0 * np.pi / 30) * np.array([fx, fy])
+        film[[ix, iy]] = f
+        np.testing.assert_allclose(eq.loads_n[k], -f, rtol=0, atol=1e-9 * np.abs(f).max())
+    weight = np.abs(m.static_force()).sum()
+    assert np.max(np.abs(m.K @ eq.q - m.static_force() - film)) < 1e-9 * weight
+    assert -eq.loads_n[:, 1].sum() == pytest.approx(-m.static_force()[m.n_dof // 2:].sum(), rel=1e-9)
+    assert eq.iterations < 50 and len(eq.names) == len(rotor.journals)
+    if rotor_name == "three films":  # the middle film, under the disc, carries most of the weight
+        assert eq.eccentricities[2] > eq.eccentricities[0] and np.allclose(eq.eccentricities[0],
+                                                                           eq.eccentricities[1], rtol=1e-9)
+
+
+def test_several_films_locus_rises_towards_the_centre():
+    locus = equilibrium_locus(rl.load_rotor("data/jeffcott_two_journals.toml"), [500.0, 2000.0, 8000.0])
+    e = np.array([p.eccentricities for p in locus])
+    assert e.shape == (3, 2) and np.all(np.diff(e, axis=0) < 0)
