@@ -438,7 +438,7 @@ def test_films_left_out_are_warned_about():
     from rotorlib.response import unbalance_response
 
     rig = load_rotor("data/rig.toml")
-    with pytest.warns(FilmsLeftOutWarning, match="journal at node 5.*without those supports.*linearised") as rec:
+    with pytest.warns(FilmsLeftOutWarning, match=r"journal at node 5.*without those supports.*linearised") as rec:
         modal(rig, 3000, journal="oil")
     assert "\n" not in str(rec[0].message)
     with pytest.warns(FilmsLeftOutWarning, match="A, B"):

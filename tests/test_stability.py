@@ -164,7 +164,7 @@ def test_undamped_rotor_has_no_threshold_to_find():
     sign, so threshold_speed refuses it with a line that says so rather than calling it "already unstable"; its
     eigenvalues are still given (a rotor on linear bearings only)."""
     case1 = rl.load_rotor("data/case1_friswell.toml")
-    with pytest.raises(InputError, match="neutrally stable.*undamped") as e:
+    with pytest.raises(InputError, match=r"neutrally stable.*undamped") as e:
         threshold_speed(case1, cache=False)
     assert "\n" not in str(e.value)
     lam = eigenvalues(case1, 3000.0)
