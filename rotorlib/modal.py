@@ -29,7 +29,8 @@ on the speed. ``journal`` says how the films enter the linear matrices (:func:`m
 * ``"spring"``: each film's linear stand-in (its ``spring`` table), as the paper does for its natural frequencies
   at rest (28.6 and 105 Hz for the rig);
 * ``"oil"``: the films left out (they act only as nonlinear forces in that model): warned with
-  :class:`FilmsLeftOutWarning`, since the rotor then loses those supports (the rig shows a 1.4 Hz pseudo-mode);
+  :class:`FilmsLeftOutWarning`, since the rotor then loses those supports (the rig, pinned at its left bearing only,
+  comes out with a first bending mode of 49 Hz instead of 28.6; its two rigid tilts are left out of the modes);
 * ``None`` (the default): ``"spring"`` when every film of the rotor has a stand-in (the rig), else ``"linearised"``
   (the Jeffcott rotor of ``data/jeffcott_two_journals.toml``: no hidden need for a stand-in). An assembled model
   built with ``journal="oil"`` gets its films linearised, unless ``extra_stiffness`` or ``extra_damping`` are given:

@@ -439,8 +439,11 @@ def test_films_left_out_are_warned_about():
 
     rig = load_rotor("data/rig.toml")
     with pytest.warns(FilmsLeftOutWarning, match=r"journal at node 5.*without those supports.*linearised") as rec:
-        modal(rig, 3000, journal="oil")
+        left_out = modal(rig, 0, journal="oil")
     assert "\n" not in str(rec[0].message)
+    # what it did, as the module says: the rig pinned at its left bearing only, two rigid tilts left out, the first
+    # bending mode far from the 28.6 Hz of the rotor on both supports (measured 49.4 Hz)
+    assert left_out.rigid_body_motions == 2 and 45 < left_out.frequencies_hz[0] < 55
     with pytest.warns(FilmsLeftOutWarning, match="A, B"):
         campbell(JEFFCOTT, [0.0, 1000.0], journal="oil", n_modes=1)
     with pytest.warns(FilmsLeftOutWarning):
