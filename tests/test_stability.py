@@ -133,10 +133,42 @@ def test_threshold_is_where_the_growth_rate_changes_sign(rig):
     assert th2.speed_rpm > th.speed_rpm and 60 < th2.whirl_hz < 150
 
 
+@pytest.mark.parametrize("band", [None, (60.0, 150.0)])
+def test_threshold_whirl_is_the_eigenvalue_crossing_zero(rig, band):
+    """The reported whirl frequency is that of the eigenvalue whose real part crosses zero at the threshold.
+
+    2 rev/min on either side of the root, the eigenvalue nearest to i 2 pi whirl_hz has a real part of the sign
+    the crossing says, and its frequency is whirl_hz within 1e-3 (an eigenvalue moves ~1e-4 Hz per rev/min here).
+    With a band, the crossing mode lies in it. A mode of another frequency would fail: the next forward mode of the
+    rig is 40 % away at the first threshold.
+    """
+    th = threshold_speed(rig, band_hz=band)
+    target = 2j * np.pi * th.whirl_hz
+    for ds, sign in ((-2.0, -1), (2.0, 1)):
+        lam = eigenvalues(rig, th.speed_rpm + ds)
+        i = int(np.argmin(np.abs(lam - target)))
+        assert np.sign(lam[i].real) == sign
+        assert lam[i].imag / (2 * np.pi) == pytest.approx(th.whirl_hz, rel=1e-3)
+    if band is not None:
+        assert band[0] < th.whirl_hz < band[1]
+
+
 def test_threshold_none_when_stable_and_refused_when_unstable(rig):
     assert threshold_speed(rig, (300.0, 5000.0), n_grid=8) is None
     with pytest.raises(InputError, match="already unstable"):
         threshold_speed(rig, (12000.0, 16000.0), n_grid=4)
+
+
+def test_undamped_rotor_has_no_threshold_to_find():
+    """Case 1 has no damping: its real parts are round-off (~1e-12 1/s against eigenvalues of ~1e4 1/s) of either
+    sign, so threshold_speed refuses it with a line that says so rather than calling it "already unstable"; its
+    eigenvalues are still given (a rotor on linear bearings only)."""
+    case1 = rl.load_rotor("data/case1_friswell.toml")
+    with pytest.raises(InputError, match=r"neutrally stable.*undamped") as e:
+        threshold_speed(case1, cache=False)
+    assert "\n" not in str(e.value)
+    lam = eigenvalues(case1, 3000.0)
+    assert np.abs(lam.real).max() < 1e-12 * np.abs(lam).max()
 
 
 def test_stability_map_agrees_with_single_speeds(rig):
@@ -231,5 +263,7 @@ def test_rigid_inputs_are_checked(rig):
         rigid_rotor_threshold(1.0)
     with pytest.raises(InputError, match="mass"):
         rigid_rotor_model(rig.journal, -1.0)
-    with pytest.raises(InputError, match="journal bearing"):
-        linear_stability(rl.load_rotor("data/case1_friswell.toml"), 3000.0)
+    with pytest.raises(InputError, match="no oil film"):
+        bearing_coefficients(rl.load_rotor("data/case1_friswell.toml"), [3000.0])
+    with pytest.raises(InputError, match="journal='spring'"):
+        linear_stability(rl.build_model(rig, "lmm", "spring"), 3000.0)
