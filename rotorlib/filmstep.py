@@ -136,118 +136,147 @@ def _journal_newton(kind, zl0, zl1, q00, q01, q10, q11, h0, h1, a1, z0, z1):
 
 
 @numba.njit(cache=True)
-def _solve_small(A, b, x):
-    """Solve ``A x = b`` (a few unknowns) by Gaussian elimination with partial pivoting; A and b are overwritten."""
-    n = A.shape[0]
-    for k in range(n):
-        p = k
-        big = abs(A[k, k])
-        for i in range(k + 1, n):
-            if abs(A[i, k]) > big:
-                big = abs(A[i, k])
-                p = i
-        if p != k:
-            for j in range(n):
-                A[k, j], A[p, j] = A[p, j], A[k, j]
-            b[k], b[p] = b[p], b[k]
-        for i in range(k + 1, n):
-            f = A[i, k] / A[k, k]
-            for j in range(k, n):
-                A[i, j] -= f * A[k, j]
-            b[i] -= f * b[k]
-    for i in range(n - 1, -1, -1):
-        acc = b[i]
-        for j in range(i + 1, n):
-            acc -= A[i, j] * x[j]
-        x[i] = acc / A[i, i]
+def _block_solve(W, ar, m):
+    """Solve ``A s = r`` (``A`` = rows ``ar..`` of ``W``, ``r`` row ``_R``, ``s`` into row ``_S``) for
+    ``A = I - Qs D`` (``2m x 2m``) by Gaussian elimination in 2x2 blocks, without pivoting.
+
+    The diagonal blocks are the one-film iteration's matrices (``I`` minus a film's own influence times its
+    stiffness), which the one-film iteration inverts by Cramer's rule as well; the off-diagonal blocks (one film's
+    force moving another journal) are smaller. ``A`` and ``r`` are overwritten.
+    """
+    n = 2 * m
+    for kb in range(m):
+        i0 = 2 * kb
+        a00 = W[ar + i0, i0]
+        a01 = W[ar + i0, i0 + 1]
+        a10 = W[ar + i0 + 1, i0]
+        a11 = W[ar + i0 + 1, i0 + 1]
+        idet = 1.0 / (a00 * a11 - a01 * a10)  # one division per block (the step's slowest instruction)
+        p00 = a11 * idet
+        p01 = -a01 * idet
+        p10 = -a10 * idet
+        p11 = a00 * idet
+        for j in range(i0, n):  # block row kb times the inverse of its diagonal block
+            x0 = W[ar + i0, j]
+            x1 = W[ar + i0 + 1, j]
+            W[ar + i0, j] = p00 * x0 + p01 * x1
+            W[ar + i0 + 1, j] = p10 * x0 + p11 * x1
+        x0 = W[_R, i0]
+        x1 = W[_R, i0 + 1]
+        W[_R, i0] = p00 * x0 + p01 * x1
+        W[_R, i0 + 1] = p10 * x0 + p11 * x1
+        for row in range(i0 + 2, n):  # eliminate below
+            l0 = W[ar + row, i0]
+            l1 = W[ar + row, i0 + 1]
+            for j in range(i0, n):
+                W[ar + row, j] -= l0 * W[ar + i0, j] + l1 * W[ar + i0 + 1, j]
+            W[_R, row] -= l0 * W[_R, i0] + l1 * W[_R, i0 + 1]
+    for i in range(n - 1, -1, -1):  # back substitution: the diagonal blocks are the identity now
+        acc = W[_R, i]
+        for j in range(2 * (i // 2) + 2, n):
+            acc -= W[ar + i, j] * W[_S, j]
+        W[_S, i] = acc
+
+
+# rows of the scratch array of the several-film iteration (one array, indexed in place: slicing it into views at
+# every step would cost a reference count each, more than the 4x4 algebra itself)
+_ZL, _H, _Z, _F, _R, _S, _O, _D = 0, 1, 2, 3, 4, 5, 6, 7
 
 
 @numba.njit(cache=True)
-def _inside(z, m):
-    """True if every film's iterate lies inside its clearance circle."""
-    for j in range(m):
-        if z[2 * j] * z[2 * j] + z[2 * j + 1] * z[2 * j + 1] >= 1.0:
-            return False
-    return True
-
-
-@numba.njit(cache=True)
-def _films_newton(kinds, zl, Qs, h, a1, z, f, D, A, r, s, o, t):
+def _films_newton(kinds, W, a1):
     """Several films: solve ``z = z_lin + Qs f(z, a1 z + h)`` on all ``2m`` film DOFs at once (as one film above).
 
-    ``z`` holds the start and receives the solution, ``f`` the forces there. Returns iterations and status.
+    ``W`` is the scratch of :func:`films_step`: rows ``_ZL`` (``z_lin``), ``_H``, ``_Z`` (the start; receives the
+    solution), ``_F`` (receives the forces there), ``_R``, ``_S``, ``_O``; then ``D`` (each film's ``df/dz``, 2m
+    rows, 2 columns), ``Qs`` and ``A`` (2m x 2m each). Returns iterations and status.
     """
     m = kinds.shape[0]
     k2 = 2 * m
+    qs = _D + k2  # first row of Qs
+    ar = _D + 2 * k2  # first row of A
     r_old = np.inf
     lam = 1.0
     for it in range(1, NEWTON_MAXITER + 1):
         for j in range(m):
-            x = z[2 * j]
-            y = z[2 * j + 1]
+            x = W[_Z, 2 * j]
+            y = W[_Z, 2 * j + 1]
             fx, fy, j00, j01, j02, j03, j10, j11, j12, j13 = film_force_jac(
-                kinds[j], x, y, a1 * x + h[2 * j], a1 * y + h[2 * j + 1])
-            f[2 * j] = fx
-            f[2 * j + 1] = fy
-            D[2 * j, 0] = j00 + a1 * j02
-            D[2 * j, 1] = j01 + a1 * j03
-            D[2 * j + 1, 0] = j10 + a1 * j12
-            D[2 * j + 1, 1] = j11 + a1 * j13
+                kinds[j], x, y, a1 * x + W[_H, 2 * j], a1 * y + W[_H, 2 * j + 1])
+            W[_F, 2 * j] = fx
+            W[_F, 2 * j + 1] = fy
+            # d f / d z = J_pos + a1 J_vel (the velocity follows the position through Eq. (18))
+            W[_D + 2 * j, 0] = j00 + a1 * j02
+            W[_D + 2 * j, 1] = j01 + a1 * j03
+            W[_D + 2 * j + 1, 0] = j10 + a1 * j12
+            W[_D + 2 * j + 1, 1] = j11 + a1 * j13
         rn = 0.0
         for i in range(k2):
-            acc = z[i] - zl[i]
+            acc = W[_Z, i] - W[_ZL, i]
             for c in range(k2):
-                acc -= Qs[i, c] * f[c]
-            r[i] = acc
+                acc -= W[qs + i, c] * W[_F, c]
+            W[_R, i] = acc
             rn += abs(acc)
         if not math.isfinite(rn):
             return it, STATUS_NONFINITE
         if rn > r_old and rn > NEWTON_TOL and lam > 1e-6:  # the last step overshot: go back, take half of it
             lam *= 0.5
             for i in range(k2):
-                z[i] = o[i] - lam * s[i]
+                W[_Z, i] = W[_O, i] - lam * W[_S, i]
             continue
-        # A = I - Qs diag(D_j): the films' Jacobians are block-diagonal (each force depends on its own journal)
+        # A = I - Qs diag(D_j): each film's force depends on its own journal only
         for i in range(k2):
-            for jb in range(m):
-                for b in range(2):
-                    A[i, 2 * jb + b] = (1.0 if i == 2 * jb + b else 0.0) - (
-                        Qs[i, 2 * jb] * D[2 * jb, b] + Qs[i, 2 * jb + 1] * D[2 * jb + 1, b])
-        _solve_small(A, r, s)
+            for c0 in range(0, k2, 2):
+                q0 = W[qs + i, c0]
+                q1 = W[qs + i, c0 + 1]
+                W[ar + i, c0] = -(q0 * W[_D + c0, 0] + q1 * W[_D + c0 + 1, 0])
+                W[ar + i, c0 + 1] = -(q0 * W[_D + c0, 1] + q1 * W[_D + c0 + 1, 1])
+            W[ar + i, i] += 1.0
+        _block_solve(W, ar, m)
         sn = 0.0
         for i in range(k2):
-            sn += abs(s[i])
+            sn += abs(W[_S, i])
         if sn < NEWTON_TOL:
+            # converged: the forces at z stand for those at z - s (they differ by D s, at round-off level)
             for i in range(k2):
-                z[i] -= s[i]
+                W[_Z, i] -= W[_S, i]
             return it, STATUS_OK
         r_old = rn
         lam = 1.0
         for i in range(k2):
-            o[i] = z[i]
-            t[i] = z[i] - s[i]
-        while not _inside(t, m) and lam > 1e-12:
+            W[_O, i] = W[_Z, i]
+        while lam > 1e-12:  # keep every journal inside its bearing (the root lies inside)
+            inside = True
+            for j in range(m):
+                x = W[_Z, 2 * j] - lam * W[_S, 2 * j]
+                y = W[_Z, 2 * j + 1] - lam * W[_S, 2 * j + 1]
+                if x * x + y * y >= 1.0:
+                    inside = False
+                    break
+            if inside:
+                break
             lam *= 0.5
-            for i in range(k2):
-                t[i] = z[i] - lam * s[i]
         for i in range(k2):
-            z[i] = t[i]
+            W[_Z, i] = W[_O, i] - lam * W[_S, i]
     return NEWTON_MAXITER, STATUS_NEWTON
 
 
-def _films_step(un, Q, u, v, acc, fdofs, rho, kinds, a1, a4, a5, hdiv, avel, dstep, g, p, e_contact, e_wall, work):
+def _films_step(un, Q, u, iu, v, iv, acc, ia, fdofs, rho, kinds, a1, a4, a5, hdiv, avel, dstep, g, p, e_contact,
+                e_wall, W):
     """Add the implicit film forces to the linear part ``un`` of a Newmark step (module docstring).
 
-    Parameters (all arrays are the caller's, preallocated)
+    Parameters (all arrays are the caller's, preallocated; none is sliced here: a view per step costs more than
+    the several-film algebra)
     ----------
     un : (n,) new displacement without the films, over ``c_ref``; receives ``un + Q f``.
     Q : (n, 2m) response to each film's unit force (times its sigma, over ``c_ref``).
-    u, v, acc : (n,) old displacement, velocity and acceleration (the caller's units).
+    u, v, acc : the old displacement, velocity and acceleration (the caller's units), DOF ``d`` at ``u[iu + d]``,
+        ``v[iv + d]``, ``acc[ia + d]`` (one state array with offsets, or three arrays).
     fdofs : (m, 2) int, each film's x and y DOF; rho : (m,) ``c_ref / c_j``; kinds : (m,) film model ids.
     a1, a4, a5, hdiv, avel : Newmark coefficients; ``h = rho (-a1 u - a4 v - a5 acc) / hdiv``, velocity ``avel z + h``.
     dstep : the step in the caller's time (the fallback start ``u + dstep v`` where the predictor leaves the bearing).
     g, p : (2m,) film forces over sigma at the last and the step before (predictor); updated.
-    work : (2m, 8 + 4m) scratch.
+    W : (7 + 6m, 2m) scratch of the several-film iteration (:func:`_films_newton`); unused for one film.
 
     Returns
     -------
@@ -259,8 +288,8 @@ def _films_step(un, Q, u, v, acc, fdofs, rho, kinds, a1, a4, a5, hdiv, avel, dst
         jx = fdofs[0, 0]
         jy = fdofs[0, 1]
         r0 = rho[0]
-        h0 = r0 * (-a1 * u[jx] - a4 * v[jx] - a5 * acc[jx]) / hdiv
-        h1 = r0 * (-a1 * u[jy] - a4 * v[jy] - a5 * acc[jy]) / hdiv
+        h0 = r0 * (-a1 * u[iu + jx] - a4 * v[iv + jx] - a5 * acc[ia + jx]) / hdiv
+        h1 = r0 * (-a1 * u[iu + jy] - a4 * v[iv + jy] - a5 * acc[ia + jy]) / hdiv
         # start: the linear part plus the force extrapolated from the last two steps; where that lands outside the
         # bearing (steep film near the wall), the position carried on by its velocity
         e0 = 2.0 * g[0] - p[0]
@@ -276,8 +305,8 @@ def _films_step(un, Q, u, v, acc, fdofs, rho, kinds, a1, a4, a5, hdiv, avel, dst
         z0 = zl0 + q00 * e0 + q01 * e1
         z1 = zl1 + q10 * e0 + q11 * e1
         if z0 * z0 + z1 * z1 >= 0.99:
-            z0 = r0 * (u[jx] + dstep * v[jx])
-            z1 = r0 * (u[jy] + dstep * v[jy])
+            z0 = r0 * (u[iu + jx] + dstep * v[iv + jx])
+            z1 = r0 * (u[iu + jy] + dstep * v[iv + jy])
             ez = z0 * z0 + z1 * z1
             if ez >= 0.999:
                 z0 *= 0.999 / math.sqrt(ez)
@@ -292,53 +321,44 @@ def _films_step(un, Q, u, v, acc, fdofs, rho, kinds, a1, a4, a5, hdiv, avel, dst
             un[i] += Q[i, 0] * g0 + Q[i, 1] * g1
         return STATUS_OK, -1, 0.0, it
     k2 = 2 * m
-    zl = work[:, 0]
-    h = work[:, 1]
-    z = work[:, 2]
-    f = work[:, 3]
-    r = work[:, 4]
-    s = work[:, 5]
-    o = work[:, 6]
-    t = work[:, 7]
-    D = work[:, 8:10]
-    Qs = work[:, 10:10 + k2]
-    A = work[:, 10 + k2:10 + 2 * k2]
+    qs = _D + k2
     for j in range(m):
         for a in range(2):
             d = fdofs[j, a]
             i = 2 * j + a
-            zl[i] = rho[j] * un[d]
-            h[i] = rho[j] * (-a1 * u[d] - a4 * v[d] - a5 * acc[d]) / hdiv
+            W[_ZL, i] = rho[j] * un[d]
+            W[_H, i] = rho[j] * (-a1 * u[iu + d] - a4 * v[iv + d] - a5 * acc[ia + d]) / hdiv
             for c in range(k2):
-                Qs[i, c] = rho[j] * Q[d, c]
+                W[qs + i, c] = rho[j] * Q[d, c]
     for i in range(k2):
-        e = 2.0 * g[i] - p[i]
+        W[_O, i] = 2.0 * g[i] - p[i]
         p[i] = g[i]
-        o[i] = e
     for i in range(k2):
-        acc_i = zl[i]
+        z = W[_ZL, i]
         for c in range(k2):
-            acc_i += Qs[i, c] * o[c]
-        z[i] = acc_i
+            z += W[qs + i, c] * W[_O, c]
+        W[_Z, i] = z
     for j in range(m):
-        x = z[2 * j]
-        y = z[2 * j + 1]
+        x = W[_Z, 2 * j]
+        y = W[_Z, 2 * j + 1]
         if x * x + y * y >= 0.99:
-            x = rho[j] * (u[fdofs[j, 0]] + dstep * v[fdofs[j, 0]])
-            y = rho[j] * (u[fdofs[j, 1]] + dstep * v[fdofs[j, 1]])
+            dx = fdofs[j, 0]
+            dy = fdofs[j, 1]
+            x = rho[j] * (u[iu + dx] + dstep * v[iv + dx])
+            y = rho[j] * (u[iu + dy] + dstep * v[iv + dy])
             ez = x * x + y * y
             if ez >= 0.999:
                 x *= 0.999 / math.sqrt(ez)
                 y *= 0.999 / math.sqrt(ez)
-            z[2 * j] = x
-            z[2 * j + 1] = y
-    it, flag = _films_newton(kinds, zl, Qs, h, avel, z, f, D, A, r, s, o, t)
+            W[_Z, 2 * j] = x
+            W[_Z, 2 * j + 1] = y
+    it, flag = _films_newton(kinds, W, avel)
     for i in range(k2):
-        g[i] = f[i]
+        g[i] = W[_F, i]
     worst = 0
     e2max = -1.0
     for j in range(m):
-        e2 = z[2 * j] * z[2 * j] + z[2 * j + 1] * z[2 * j + 1]
+        e2 = W[_Z, 2 * j] * W[_Z, 2 * j] + W[_Z, 2 * j + 1] * W[_Z, 2 * j + 1]
         if e2 > e2max:
             e2max = e2
             worst = j
@@ -348,7 +368,7 @@ def _films_step(un, Q, u, v, acc, fdofs, rho, kinds, a1, a4, a5, hdiv, avel, dst
     for i in range(un.shape[0]):
         add = 0.0
         for c in range(k2):
-            add += Q[i, c] * f[c]
+            add += Q[i, c] * g[c]
         un[i] += add
     return STATUS_OK, -1, 0.0, it
 

@@ -100,7 +100,8 @@ def _kernel(P, wc, ws, wg, Q, state0, g_init, dtau, coef, n_steps, n_skip, rec_i
         un = np.empty(n)
         g = g_init[s].copy()
         gp = g_init[s].copy()  # force at the step before (for the predictor)
-        work = np.empty((k2, 10 + 2 * k2))
+        work = np.empty((7 + 3 * k2, k2))
+        Qloc = Q[s].copy()  # this speed's film columns, one array for the whole run (no view per step)
         total = 0
         status[s] = STATUS_OK
         fail_film[s] = -1
@@ -133,8 +134,8 @@ def _kernel(P, wc, ws, wg, Q, state0, g_init, dtau, coef, n_steps, n_skip, rec_i
                         acc += P[s, i, 2 * n + j] * st[2 * n + j]
                 un[i] = acc
             if m > 0:
-                flag, film, e, it = films_step(un, Q[s], st[:n], st[n:2 * n], st[2 * n:], fdofs, rho, kinds, a1, a4,
-                                               a5, 1.0, a1, dtau, g, gp, e_contact, e_wall, work)
+                flag, film, e, it = films_step(un, Qloc, st, 0, st, n, st, 2 * n, fdofs, rho, kinds, a1, a4, a5,
+                                               1.0, a1, dtau, g, gp, e_contact, e_wall, work)
                 total += it
                 if flag != STATUS_OK:
                     status[s] = flag

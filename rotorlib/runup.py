@@ -316,7 +316,7 @@ def _kernel(M, C, J, K, fg, Fc, Fs, seg_t, seg_w, seg_th, n_seg, n_steps, dtheta
         nf = kinds.shape[0]
         Qf = np.empty((n, 2 * nf))
         col = np.empty(n)
-        work = np.empty((2 * nf, 10 + 4 * nf))
+        work = np.empty((7 + 6 * nf, 2 * nf))
         g = g_init[r].copy()
         gp = g_init[r].copy()
         status[r] = STATUS_OK
@@ -386,8 +386,8 @@ def _kernel(M, C, J, K, fg, Fc, Fs, seg_t, seg_w, seg_th, n_seg, n_steps, dtheta
                         for i in range(n):
                             Qf[i, 2 * jf + a] = col[i]
                 # film velocity per tau: u_b' / Omega = (a1 z + h) / Omega with h from the Newmark velocity update
-                flag, film, e, it = films_step(x, Qf, u, v, acc, fdofs, rho, kinds, a1, a4, a5, w1, a1 / w1, h, g, gp,
-                                               e_contact, e_wall, work)
+                flag, film, e, it = films_step(x, Qf, u, 0, v, 0, acc, 0, fdofs, rho, kinds, a1, a4, a5, w1, a1 / w1,
+                                               h, g, gp, e_contact, e_wall, work)
                 total += it
                 if flag != STATUS_OK:
                     status[r] = flag
