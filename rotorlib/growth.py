@@ -36,7 +36,8 @@ from .regimes import Regime
 from .signal import amplitude_spectrum
 from .sweeps import Sweep
 
-__all__ = ["DECAYING", "crossings", "decay_ratio", "growing_categories", "growth_rates", "mode_growth_rates"]
+__all__ = ["DECAYING", "crossings", "decay_ratio", "growing_categories", "growth_rates", "line_growth_rate",
+           "mode_growth_rates"]
 
 DECAYING = 0.1
 """Decay ratio below which non-synchronous motion counts as a dying transient (a decade over the record). On the
@@ -164,7 +165,7 @@ def growth_rates(sweep: Sweep, node: int | None = None, *, band_hz=None, tail: f
             r = np.sqrt(np.sum(np.diff(revs, axis=1) ** 2, axis=2))  # (speeds, R - 1)
         first = int(np.floor((R - 1) * (1 - tail)))
         out = np.full(len(sweep.speeds_rpm), np.nan)
-        level = floor * sweep.clearance
+        level = floor * sweep.clearance_at(n)
         if bands is not None:
             half = (R - 1 - first) // 2  # revolutions per half of the tail
             if half < 4:
@@ -178,15 +179,7 @@ def growth_rates(sweep: Sweep, node: int | None = None, *, band_hz=None, tail: f
             for i, speed in enumerate(sweep.speeds_rpm):
                 if bands[i] is None or not sweep.ok[i] or not all(np.isfinite(p[i]).all() for p in parts):
                     continue
-                b_lo, b_hi = bands[i]
-                spec = [amplitude_spectrum(p[i], N * speed / 60) for p in parts]
-                amp = [np.sqrt(np.sum(sp.amplitude**2, axis=0)) for sp in spec]
-                band = (spec[0].freq_hz >= b_lo) & (spec[0].freq_hz <= b_hi)
-                if not band.any():
-                    continue
-                k = np.flatnonzero(band)[np.argmax(amp[1][band])]
-                if amp[1][k] > level and amp[0][k] > 0:
-                    out[i] = np.log(amp[1][k] / amp[0][k]) / (half * 60.0 / speed)
+                out[i] = _halves_rate(parts[0][i], parts[1][i], N * speed / 60, bands[i], half * 60.0 / speed, level)
             return out
         for i, speed in enumerate(sweep.speeds_rpm):
             if not sweep.ok[i]:
@@ -203,6 +196,61 @@ def growth_rates(sweep: Sweep, node: int | None = None, *, band_hz=None, tail: f
     key = {**sweep.memo_inputs(), "node": n, "tail": tail, "floor": floor,
            "band_hz": None if bands is None else [None if b is None else list(b) for b in bands]}
     return memoize("growth_rates", key, compute, depends=__name__, cache=cache and sweep.stored)
+
+
+def _halves_rate(first: np.ndarray, second: np.ndarray, fs_hz: float, band_hz: tuple[float, float],
+                 span_s: float, level: float) -> float:
+    """``ln(A_2 / A_1) / span_s`` at the bin of the band strongest in the second half; NaN if nothing to measure.
+
+    ``first`` and ``second`` are ``(2, n)`` x/y records of equal length ``span_s`` apart; ``A`` is
+    ``sqrt(Ax^2 + Ay^2)`` of their Hann amplitude spectra (both halves see the same window, so an exponentially
+    growing line gives its rate exactly). NaN where the band holds no bin or the line is at or below ``level``.
+    """
+    spec = [amplitude_spectrum(p, fs_hz) for p in (first, second)]
+    amp = [np.sqrt(np.sum(sp.amplitude**2, axis=0)) for sp in spec]
+    band = (spec[0].freq_hz >= band_hz[0]) & (spec[0].freq_hz <= band_hz[1])
+    if not band.any():
+        return float("nan")
+    k = np.flatnonzero(band)[np.argmax(amp[1][band])]
+    if amp[1][k] > level and amp[0][k] > 0:
+        return float(np.log(amp[1][k] / amp[0][k]) / span_s)
+    return float("nan")
+
+
+def line_growth_rate(x: np.ndarray, y: np.ndarray | None, samples_per_rev: int, fr: float, freq_hz: float, *,
+                     halfwidth_bins: float = 2.0) -> tuple[float, float]:
+    """Growth rate (1/s) of one spectral line of one record, and the time over which it was measured (s).
+
+    The rule of :func:`growth_rates` with ``band_hz`` on a single record (all of it, ``tail = 1``): the departure
+    from period-1 motion ``d(t) = q(t + T) - q(t)`` is cut into two halves of R' revolutions (R' = (R - 1) // 2,
+    R the record's revolutions); the rate is ``ln(A_2 / A_1) / (R' T)`` at the strongest bin within
+    ``halfwidth_bins`` bins of the halves' spectra around ``freq_hz``. :func:`rotorlib.regimes.classify` uses it to
+    tell a decaying transient from a sustained whirl. NaN (and the span) where the line is not above round-off
+    (1e-12 of the record's size) or a half has fewer than 4 revolutions.
+
+    Examples
+    --------
+    >>> N, fr = 32, 50.0
+    >>> t = np.arange(N * 64) / (N * fr)
+    >>> x = np.cos(2 * np.pi * fr * t) + 0.1 * np.exp(-1.0 * t) * np.cos(2 * np.pi * 25 * t)
+    >>> rate, span = line_growth_rate(x, None, N, fr, 25.0)
+    >>> round(rate, 3), round(span, 2)
+    (-1.0, 0.62)
+    """
+    rows = [np.asarray(x, dtype=float)] + ([] if y is None else [np.asarray(y, dtype=float)])
+    N = int(samples_per_rev)
+    R = rows[0].size // N
+    half = (R - 1) // 2
+    span = half / fr
+    if half < 4:
+        return float("nan"), span
+    xy = np.stack([r[: R * N] for r in rows])
+    d = xy[:, N:] - xy[:, :-N]
+    w = halfwidth_bins * fr / half  # bins of a half-record of `half` revolutions
+    level = 1e-12 * float(np.ptp(xy, axis=1).max())
+    rate = _halves_rate(d[:, : half * N], d[:, half * N : 2 * half * N], N * fr, (max(freq_hz - w, 0.0), freq_hz + w),
+                        span, level)
+    return rate, span
 
 
 def growing_categories(categories: Sequence[str | Regime | None],

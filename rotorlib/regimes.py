@@ -8,14 +8,22 @@ and :func:`onset_speeds` lists where the category changes (the paper's turning p
 and 4,720 rev/min).
 
 Categories (:attr:`Regime.category`)
+    With the paper's references (fn1, fn2 at rest; ``fn1_ref``, ``fn2_ref`` of :func:`classify`):
     ``"synchronous"``: period-1 motion (only harmonics of fr); ``"fn1"``: a component involving the
     first-mode whirl/whip frequency and none involving fn2; ``"fn2"``: the converse; ``"fn1+fn2"``:
     both; ``"other"``: motion that is not period-1 yet shows no component involving fn1 or fn2 (e.g.
-    broadband chaos without a line in the mode bands).
+    broadband chaos without a line in the mode bands). These are the paper's (Table 5); a decaying
+    line keeps its name there, its rate is in :attr:`Regime.growth_rate`.
+
+    With the rotor's own modes at the running speed (``modes`` of :func:`classify`, any number of
+    them): ``"synchronous"``; the label of the mode each named line belongs to (``"mode 1 FW"``,
+    ``"mode 1 FW+mode 2 FW"`` for two); ``"decaying"``: the strongest non-synchronous line dies away
+    over the record (:data:`DECAY_FRACTION`; a transient, never a whirl); ``"other"`` as above.
 """
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import NamedTuple
@@ -25,24 +33,31 @@ import numpy as np
 from . import checks
 from .errors import InputError
 from .signal import (
+    Components,
     NamedPeak,
     Spectrum,
     amplitude_spectrum,
     broadband_fraction,
     component_coefficients,
     component_sort_key,
+    find_peaks,
     mask_runs,
+    name_peaks,
     named_components,
     poincare_section,
 )
 
 __all__ = [
+    "CATEGORIES",
+    "DECAY_FRACTION",
     "KINDS",
+    "ModeLine",
     "Onset",
     "Regime",
     "RegimeRow",
     "classify",
     "format_regime_table",
+    "is_category",
     "onset_speeds",
     "poincare_period",
     "regime_table",
@@ -51,6 +66,39 @@ __all__ = [
 
 KINDS = ("period-1", "period-n", "quasi-periodic", "chaotic")
 CATEGORIES = ("synchronous", "fn1", "fn2", "fn1+fn2", "other")
+"""The paper's categories (references at rest); naming by modes adds ``"decaying"`` and mode labels."""
+
+DECAY_FRACTION = 0.8
+"""A non-synchronous line whose amplitude over the second half of the record is below this fraction of that over
+the first half (a growth rate below ``ln(0.8) / T_half``: -0.23 1/s for 100 revolutions at 3,000 rev/min) is a
+decaying transient. The rig's sustained whirl and whip lines keep 0.96 to 1.8 of it (loading conditions 1 and 2,
+200 rev/min grid, 200 + 100 revolutions: quasi-periodic and chaotic whip fluctuate by a few per cent), while its
+second-mode lines of the second loading condition at 12,000-13,000 rev/min keep 0.46-0.70: they are still dying
+away (tests/test_any_rotor_sweeps.py)."""
+
+_MODE = r"mode \d+ (?:FW|BW|--)"
+_MODE_CATEGORY = re.compile(rf"{_MODE}(?:\+{_MODE})?")
+
+
+class ModeLine(NamedTuple):
+    """One mode of the rotor at a speed, as ``modes`` naming reads it (:func:`rotorlib.sweeps.mode_references`)."""
+
+    label: str  # "mode 1 FW": number within its whirl sense, ascending in frequency
+    freq_hz: float  # damped natural frequency
+    whirl: str  # "FW", "BW" or "--"
+    real: float = float("nan")  # real part of the eigenvalue (1/s)
+
+
+def is_category(category: object) -> bool:
+    """Whether ``category`` is one :attr:`Regime.category` can take (the paper's, ``"decaying"`` or mode labels).
+
+    Examples
+    --------
+    >>> [is_category(c) for c in ("fn1", "decaying", "mode 1 FW", "mode 1 FW+mode 2 FW", "whirl")]
+    [True, True, True, True, False]
+    """
+    return isinstance(category, str) and (category in CATEGORIES or category == "decaying"
+                                          or _MODE_CATEGORY.fullmatch(category) is not None)
 
 
 @dataclass(frozen=True)
@@ -76,10 +124,21 @@ class Regime:
     fr_hz : float or None
         Rotating frequency (None in regimes made by hand).
     fn1_hz, fn2_hz : float or None
-        Observed first/second-mode whirl/whip frequencies.
+        Observed first/second-mode whirl/whip frequencies; with naming by modes, the lines of the
+        modes of :attr:`mode_labels` (``fn1``, ``fn2`` in :attr:`features` stand for those).
     stats : dict
         ``poincare_spread`` (tuple, n = 1 .. n_max), ``broadband_fraction``, ``orbit_size``: the
         statistics the verdict rests on.
+    mode_labels : tuple or None
+        With naming by modes, the labels of the modes the ``fn1`` and ``fn2`` lines belong to (e.g.
+        ``("mode 1 FW", None)``); None with the paper's references.
+    growth_rate : float or None
+        Growth rate (1/s, negative: decaying) of the strongest non-synchronous line over the record
+        (:func:`rotorlib.growth.line_growth_rate`); None without such a line or where it cannot be
+        measured.
+    line_ratio : float or None
+        That line's amplitude over the second half of the record relative to the first,
+        ``exp(growth_rate T_half)``: below :data:`DECAY_FRACTION` it is a decaying transient.
     """
 
     kind: str
@@ -93,16 +152,40 @@ class Regime:
     fn1_hz: float | None = None
     fn2_hz: float | None = None
     stats: dict = field(default_factory=dict)
+    mode_labels: tuple[str | None, str | None] | None = None
+    growth_rate: float | None = None
+    line_ratio: float | None = None
+
+    @property
+    def decaying(self) -> bool:
+        """Whether the strongest non-synchronous line dies away over the record (:data:`DECAY_FRACTION`)."""
+        return self.kind != "period-1" and self.line_ratio is not None and self.line_ratio < DECAY_FRACTION
 
     @property
     def category(self) -> str:
-        """``"synchronous"``, ``"fn1"``, ``"fn2"``, ``"fn1+fn2"`` or ``"other"`` (see module)."""
+        """``"synchronous"``, ``"fn1"``, ``"fn2"``, ``"fn1+fn2"``, ``"other"``; by modes ``"mode 1 FW"``, ...,
+        ``"decaying"`` (see module).
+
+        Examples
+        --------
+        >>> r = Regime("quasi-periodic", None, 30.0, 1.0, 0.3, [], ("fn1", "fr"), mode_labels=("mode 1 FW", None),
+        ...            growth_rate=0.5, line_ratio=1.6)
+        >>> from dataclasses import replace
+        >>> r.category, replace(r, growth_rate=-1.0, line_ratio=0.4).category
+        ('mode 1 FW', 'decaying')
+        """
         if self.kind == "period-1":
             return "synchronous"
         coef = [component_coefficients(f) for f in self.features]
         has1 = any(b != 0 for _, b, _ in coef)
         has2 = any(c != 0 for _, _, c in coef)
-        return "fn1+fn2" if has1 and has2 else "fn1" if has1 else "fn2" if has2 else "other"
+        if self.mode_labels is None:  # the paper's names, kept as they were (Table 5)
+            return "fn1+fn2" if has1 and has2 else "fn1" if has1 else "fn2" if has2 else "other"
+        if not (has1 or has2):
+            return "other"
+        if self.decaying:
+            return "decaying"
+        return "+".join(lab for lab, has in zip(self.mode_labels, (has1, has2), strict=True) if has and lab)
 
 
 # ---------------------------------------------------------------------------------------- classify
@@ -188,6 +271,7 @@ def classify(
     noise_factor: float = 10.0,
     tol_bins: float = 1.0,
     max_order: int = 4,
+    modes: Sequence[ModeLine] | None = None,
 ) -> Regime:
     """Classify the motion at one speed as period-1, period-n, quasi-periodic or chaotic.
 
@@ -211,7 +295,21 @@ def classify(
        points do not give a dimension.
 
     Components are found and named by :func:`rotorlib.signal.named_components` on the larger of the
-    x and y amplitude spectra at each bin.
+    x and y amplitude spectra at each bin, with the paper's references ``fn1_ref``, ``fn2_ref``.
+
+    **Naming by modes** (``modes``: the rotor's modes at this speed, any number of them, e.g.
+    :meth:`rotorlib.sweeps.ModeReferences.at`): the strongest non-synchronous line belongs to the
+    nearest mode (ratio of frequencies closest to 1) of its own whirl sense (forward when ``x + i y``
+    turns as ``exp(+i 2 pi f t)`` at it, from the Hann-windowed record; any mode if none has that
+    sense); a second mode is the strongest other non-synchronous line that is no combination
+    ``a fr + k f_1`` (``|a| + |k| <= 5``) of the first and belongs to another mode. The two lines are
+    the bases ``fn1`` (the lower mode) and ``fn2`` of the names (:func:`rotorlib.signal.name_peaks`),
+    and :attr:`Regime.mode_labels` says which modes they are.
+
+    **Growth**: the rate of the strongest non-synchronous line over the record
+    (:func:`rotorlib.growth.line_growth_rate`) is :attr:`Regime.growth_rate`; with naming by modes a
+    line that keeps less than :data:`DECAY_FRACTION` of its amplitude from the first half of the
+    record to the second makes the category ``"decaying"``.
 
     Parameters
     ----------
@@ -223,7 +321,9 @@ def classify(
     fr : float
         Rotating frequency (Hz).
     fn1_ref, fn2_ref : float, optional
-        Reference natural frequencies (Hz) for :func:`rotorlib.signal.observed_modes`.
+        Reference natural frequencies (Hz) for :func:`rotorlib.signal.observed_modes` (the paper's).
+    modes : sequence of ModeLine, optional
+        The rotor's modes at this speed, instead of ``fn1_ref`` and ``fn2_ref``.
     offset : int
         Sample of the revolution where the Poincaré section is taken.
     n_max, poincare_tol, broadband_max
@@ -244,6 +344,14 @@ def classify(
     ('period-n', 2, ('fn1', 'fr'), 25.0)
     >>> classify(np.cos(th) + 0.3 * np.cos(0.4377 * th), np.sin(th), N, fr).kind
     'quasi-periodic'
+
+    Named by the modes at speed, a forward whirl at 0.44 fr (22 Hz) belongs to the forward mode:
+
+    >>> z = np.exp(1j * th) + 0.3 * np.exp(0.44j * th)
+    >>> modes = [ModeLine("mode 1 BW", 21.0, "BW"), ModeLine("mode 1 FW", 24.0, "FW")]
+    >>> r = classify(z.real, z.imag, N, fr, modes=modes)
+    >>> r.category, r.mode_labels, round(r.growth_rate, 6)
+    ('mode 1 FW', ('mode 1 FW', None), 0.0)
     """
     where = "classify"
     if (
@@ -291,6 +399,13 @@ def classify(
         )
     if not broadband_max > 0:
         raise InputError(f"{where}: broadband_max = {broadband_max}: allowed: > 0")
+    if modes is not None:
+        if fn1_ref is not None or fn2_ref is not None:
+            raise InputError(f"{where}: both modes and fn1_ref/fn2_ref given: allowed: one kind of reference")
+        modes = list(modes)
+        if not all(isinstance(m, ModeLine) and np.isfinite(m.freq_hz) and m.freq_hz > 0 for m in modes):
+            raise InputError(f"{where}: modes = {modes!r:.80}: allowed: ModeLine entries with frequencies > 0 Hz "
+                             "(rotorlib.sweeps.ModeReferences.at)")
 
     # 1. Poincaré points
     points = np.stack([poincare_section(s, N, offset) for s in sig], axis=-1)
@@ -309,16 +424,20 @@ def classify(
         spec.fs_hz,
         spec.n_samples,
     )
-    comp = named_components(
-        top,
-        fr,
-        fn1_ref,
-        fn2_ref,
-        rel_threshold=rel_threshold,
-        noise_factor=noise_factor,
-        tol_bins=tol_bins,
-        max_order=max_order,
-    )
+    labels = None
+    if modes is None:
+        comp = named_components(
+            top,
+            fr,
+            fn1_ref,
+            fn2_ref,
+            rel_threshold=rel_threshold,
+            noise_factor=noise_factor,
+            tol_bins=tol_bins,
+            max_order=max_order,
+        )
+    else:
+        comp, labels = _mode_components(top, sig, N, fr, modes, rel_threshold, noise_factor, tol_bins, max_order)
 
     if period is not None:
         kind = "period-1" if period == 1 else "period-n"
@@ -336,6 +455,7 @@ def classify(
         and abs(p.freq_hz - round(p.freq_hz / fr) * fr) > comp.tol_hz
     ]
     best = max(sub, key=lambda p: p.amplitude) if sub else None
+    rate, ratio = _line_growth(sig, N, fr, comp)
     return Regime(
         kind=kind,
         period=period,
@@ -352,7 +472,76 @@ def classify(
             "broadband_fraction": bb,
             "orbit_size": size,
         },
+        mode_labels=labels,
+        growth_rate=rate,
+        line_ratio=ratio,
     )
+
+
+def _non_synchronous(peaks: list, fr: float, tol: float) -> list:
+    """The lines farther than ``tol`` from 0 and from every multiple of fr."""
+    return [p for p in peaks if p.freq_hz > tol and abs(p.freq_hz - round(p.freq_hz / fr) * fr) > tol]
+
+
+def _line_growth(sig: np.ndarray, N: int, fr: float, comp: Components) -> tuple[float | None, float | None]:
+    """Growth rate and half-to-half amplitude ratio of the strongest non-synchronous line (None: none, or NaN)."""
+    # imported here: rotorlib.growth reads Sweeps, whose module imports this one
+    from .growth import line_growth_rate
+
+    lines = _non_synchronous(comp.peaks, fr, comp.tol_hz)
+    if not lines:
+        return None, None
+    f = max(lines, key=lambda p: p.amplitude).freq_hz
+    rate, span = line_growth_rate(sig[0], sig[1] if len(sig) > 1 else None, N, fr, f)
+    return (None, None) if not np.isfinite(rate) else (rate, float(np.exp(rate * span)))
+
+
+def _whirl_sense(sig: np.ndarray, N: int, fr: float, f: float) -> str | None:
+    """``"FW"`` if ``x + i y`` turns forward (``exp(+i 2 pi f t)``) at ``f`` more than backward, else ``"BW"``."""
+    if len(sig) < 2:
+        return None
+    n = sig.shape[1]
+    t = np.arange(n) / (N * fr)
+    w = 0.5 - 0.5 * np.cos(2 * np.pi * np.arange(n) / n)
+    z = (sig[0] - sig[0].mean()) + 1j * (sig[1] - sig[1].mean())
+    fw, bw = (abs(np.sum(w * z * np.exp(-s * 2j * np.pi * f * t))) for s in (1, -1))
+    return "FW" if fw >= bw else "BW"
+
+
+def _mode_components(top: Spectrum, sig: np.ndarray, N: int, fr: float, modes: list[ModeLine],
+                     rel_threshold: float, noise_factor: float, tol_bins: float,
+                     max_order: int) -> tuple[Components, tuple[str | None, str | None] | None]:
+    """Lines of one spectrum named by the rotor's modes at this speed (rule in :func:`classify`)."""
+    peaks = find_peaks(top, rel_threshold, noise_factor)
+    res = top.resolution_hz
+    tol = tol_bins * res
+
+    def mode_of(p) -> ModeLine | None:
+        sense = _whirl_sense(sig, N, fr, p.freq_hz)
+        same = [m for m in modes if sense is None or m.whirl in (sense, "--")] or modes
+        return min(same, key=lambda m: abs(np.log(p.freq_hz / m.freq_hz))) if same else None
+
+    def explained(f: float, f0: float) -> bool:
+        return any(abs(f - (a * fr + k * f0)) <= tol for k in range(-5, 6) if k
+                   for a in range(-(5 - abs(k)), 6 - abs(k)))
+
+    lines = sorted(_non_synchronous(peaks, fr, tol), key=lambda p: -p.amplitude)
+    bases: list[tuple[ModeLine, float]] = []
+    if lines and modes:
+        first = lines[0]
+        m1 = mode_of(first)
+        bases.append((m1, first.freq_hz))
+        for p in lines[1:]:
+            m2 = mode_of(p)
+            if m2 is not None and m2.label != m1.label and not explained(p.freq_hz, first.freq_hz):
+                bases.append((m2, p.freq_hz))
+                break
+    bases.sort(key=lambda b: b[0].freq_hz)
+    f1 = bases[0][1] if bases else None
+    f2 = bases[1][1] if len(bases) > 1 else None
+    named = name_peaks(peaks, fr, f1, f2, resolution_hz=res, tol_bins=tol_bins, max_order=max_order)
+    labels = (bases[0][0].label if bases else None, bases[1][0].label if len(bases) > 1 else None)
+    return Components(named, float(fr), f1, f2, tol), labels
 
 
 # -------------------------------------------------------------------------------------- whirl/whip

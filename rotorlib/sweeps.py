@@ -6,6 +6,24 @@ and of their order. The result, a :class:`Sweep`, holds the journal and disc his
 every input as metadata; it is cached on disk under a hash of those inputs and of the code that computes it (this
 module and the rotorlib modules it imports: :func:`rotorlib.cache.source_key`), so a changed input or a changed
 solver never returns a stale result.
+
+Naming the motion (:meth:`Sweep.regimes`) needs reference frequencies, chosen by ``references``:
+
+* ``"modes"``: the rotor's own modes at each running speed (:func:`mode_references`: the damped natural frequencies
+  of the rotor with every oil film linearised at that speed's static equilibrium, forward/backward tagged, any
+  number of them). Each non-synchronous line is named by the nearest mode of its whirl sense ("mode 1 FW"), and a
+  line that decays over the record is a ``"decaying"`` transient, never a whirl
+  (:func:`rotorlib.regimes.classify`).
+* ``"at-rest"``: the paper's fn1 and fn2, the first two natural frequencies at rest with every film replaced by the
+  linear stand-in its description gives (:func:`reference_frequencies`), and the paper's categories ``fn1``,
+  ``fn2``, ``fn1+fn2``, ``other`` (Table 5).
+* ``"auto"`` (the default), an explicit rule: ``"at-rest"`` for a rotor with **one** oil film whose description
+  gives its spring stand-in (the paper's rig and Cases 2-3: the paper's own convention, Sect. 3, so that every
+  regime table, landmark and Table 5 comparison of the notebooks keeps its categories); ``"modes"`` for every other
+  rotor (several films, or a film without a stand-in). Either can be asked for explicitly on any rotor that allows
+  it. On the rig the two disagree (its linearised modes at speed split fn2 into a backward and a forward branch
+  and its second-mode lines of the second loading condition decay over the record; tests/test_any_rotor_sweeps.py
+  shows both), which is why the rule keeps the paper's rotors on the paper's references.
 """
 
 from __future__ import annotations
@@ -24,11 +42,11 @@ from .description import Rotor
 from .errors import InputError
 from .model import build_model
 from .newmark import CONTACT_ECCENTRICITY, OFFSET, NewmarkScheme, _check_common, _initial_states, integrate_batch
-from .regimes import Regime, RegimeRow, classify, regime_table
+from .regimes import ModeLine, Regime, RegimeRow, classify, regime_table
 from .signal import Cascade, cascade, peak_to_peak
 
-__all__ = ["LOADING_CONDITIONS", "MIN_REVOLUTIONS", "Sweep", "loading_condition", "reference_frequencies",
-           "require_two_disc_rotor", "sweep"]
+__all__ = ["LOADING_CONDITIONS", "MIN_REVOLUTIONS", "REFERENCES", "ModeReferences", "Sweep", "loading_condition",
+           "mode_references", "reference_frequencies", "require_two_disc_rotor", "sweep"]
 
 # Spectra and Poincare sections need this many recorded revolutions: a resolution of fr/16 still separates
 # half-speed whirl (0.42-0.5 fr) from fr by 8 bins, and 16 Poincare points test a period up to 5 (the classifier
@@ -36,6 +54,8 @@ __all__ = ["LOADING_CONDITIONS", "MIN_REVOLUTIONS", "Sweep", "loading_condition"
 MIN_REVOLUTIONS = 16
 # Sect. 4 and Fig. 9: phases of the unbalances of discs 1 and 2 (deg); magnitudes u1 = u2 from the description
 LOADING_CONDITIONS = {1: (0.0, 0.0), 2: (0.0, 180.0)}
+# what Sweep.regimes names lines by (module docstring)
+REFERENCES = ("auto", "modes", "at-rest")
 
 
 def require_two_disc_rotor(rotor: Rotor, who: str) -> Rotor:
@@ -55,15 +75,19 @@ def require_two_disc_rotor(rotor: Rotor, who: str) -> Rotor:
     """
     if not isinstance(rotor, Rotor):
         raise InputError(f"{who}: got {type(rotor).__name__}: allowed: a Rotor (rotorlib.load_rotor)")
-    if rotor.journal is None or len(rotor.unbalances) != 2:
-        raise InputError(f"{who}: {rotor.name} has {len(rotor.unbalances)} unbalances and "
-                         f"{'a' if rotor.journal else 'no'} journal bearing: allowed: a rotor with a journal bearing "
-                         "and two disc unbalances (the paper's rig)")
+    films = len(rotor.journals)
+    if films != 1 or len(rotor.unbalances) != 2:
+        journals = "no journal bearing" if not films else "1 journal bearing" if films == 1 else f"{films} oil films"
+        raise InputError(f"{who}: {rotor.name} has {len(rotor.unbalances)} unbalances and {journals}: allowed: a "
+                         "rotor with a journal bearing and two disc unbalances (the paper's rig: one oil film)")
     return rotor
 
 
 def loading_condition(rotor: Rotor, condition: int, me: float | None = None) -> Rotor:
     """The rotor under the paper's first (in-phase) or second (out-of-phase) loading condition (Sect. 4, Fig. 9).
+
+    The conditions are the rig's: they set the phases of its two disc unbalances. Any other rotor (other than one
+    film and two unbalances) is refused; its unbalances are set with :meth:`rotorlib.description.Rotor.with_unbalance`.
 
     Examples
     --------
@@ -74,9 +98,12 @@ def loading_condition(rotor: Rotor, condition: int, me: float | None = None) -> 
     checks.rotor(rotor, "loading_condition", model=False)
     if condition not in LOADING_CONDITIONS:
         raise InputError(f"loading condition {condition!r}: allowed: {sorted(LOADING_CONDITIONS)}")
-    if len(rotor.unbalances) != 2:
-        raise InputError(f"{rotor.name}: the loading conditions set two disc unbalances; it has "
-                         f"{len(rotor.unbalances)}")
+    films = len(rotor.journals)
+    if films != 1 or len(rotor.unbalances) != 2:
+        raise InputError(f"loading condition {condition}: {rotor.name} has {len(rotor.unbalances)} unbalances and "
+                         f"{films} oil film{'s' if films != 1 else ''}: allowed: the paper's rig (one journal "
+                         "bearing, two disc unbalances); set another rotor's unbalances with "
+                         "rotor.with_unbalance(me, phase_deg)")
     mes = tuple(u.me for u in rotor.unbalances) if me is None else me
     return rotor.with_unbalance(mes, LOADING_CONDITIONS[condition])
 
@@ -104,8 +131,9 @@ class Sweep:
         Every input that affects the result (the cache key hashes it), the code among them: ``"code"`` is
         :func:`rotorlib.cache.source_key` of this module.
     fn_ref_hz : tuple of float
-        First and second natural frequencies of the rotor with the journal as its spring, at rest (the paper's
-        fn1 and fn2, 28.6 and 105 Hz for the rig): the references for naming spectral components.
+        First and second natural frequencies of the rotor with every film as its spring stand-in, at rest (the
+        paper's fn1 and fn2, 28.6 and 105 Hz for the rig): the references of ``references="at-rest"`` naming
+        (:meth:`regimes`); NaN when a film has no stand-in.
     from_cache, stored : bool
         Read from the sweep cache; kept in it (read from or written to it). The analyses of a stored sweep
         (:meth:`regimes`, :func:`rotorlib.growth.mode_growth_rates`) are kept on disk too
@@ -151,18 +179,55 @@ class Sweep:
         speed_rpm = checks.speed_rpm(speed_rpm, "Sweep.index", zero=True)
         return int(np.argmin(np.abs(self.speeds_rpm - speed_rpm)))
 
+    def _films(self) -> list[dict[str, Any]]:
+        """The oil films of the recorded rotor (``Rotor.to_dict`` form; a record of the one-journal layout too)."""
+        rotor = self.inputs.get("rotor", {})
+        if "journals" in rotor:
+            return list(rotor["journals"] or [])
+        return [] if rotor.get("journal") is None else [rotor["journal"]]
+
+    @property
+    def journal_nodes(self) -> tuple[int, ...]:
+        """Description nodes of every oil-film bearing, in the description's order.
+
+        Examples
+        --------
+        >>> from rotorlib.plots import example_sweep
+        >>> example_sweep().journal_nodes
+        (5,)
+        """
+        return tuple(int(j["node"]) for j in self._films())
+
     @property
     def journal_node(self) -> int:
-        """Description node of the journal bearing."""
-        return int(self.inputs["rotor"]["journal"]["node"])
+        """Description node of the journal bearing, for a rotor with one oil film (else see :attr:`journal_nodes`)."""
+        nodes = self.journal_nodes
+        if len(nodes) != 1:
+            raise InputError(f"Sweep.journal_node: the rotor has {len(nodes)} oil films (nodes {list(nodes)}): "
+                             "allowed: a rotor with one; use Sweep.journal_nodes and name the node")
+        return nodes[0]
+
+    def clearance_at(self, node: int | None = None) -> float:
+        """Radial clearance (m) of the film at ``node`` (default: the only film); the smallest film's elsewhere.
+
+        Displacements are compared with a clearance (contact, round-off floors); at a node without a film the
+        tightest film is the scale.
+        """
+        films = self._films()
+        if not films:
+            raise InputError("Sweep.clearance_at: the recorded rotor has no oil film: allowed: a sweep of a rotor "
+                             "with a journal bearing")
+        n = self.journal_node if node is None else int(node)
+        at = [float(j["clearance"]) for j in films if int(j["node"]) == n]
+        return at[0] if at else min(float(j["clearance"]) for j in films)
 
     def _check_node(self, node: Any, where: str) -> None:
         """A node whose x and y were recorded, or None (the journal)."""
         recorded = sorted({int(d[1:]) for d in self.dofs if d[0] in "xy" and d[1:].isdigit()})
         if node is not None and (isinstance(node, bool) or not isinstance(node, int | np.integer)
                                  or f"x{node}" not in self.dofs or f"y{node}" not in self.dofs):
-            raise InputError(f"{where}: node = {node!r}: allowed: None (the journal) or a node whose x and y were "
-                             f"recorded: {recorded}")
+            raise InputError(f"{where}: node = {node!r}: allowed: None (the journal, for one oil film) or a node "
+                             f"whose x and y were recorded: {recorded}")
 
     def _xy(self, node: int | None) -> tuple[str, str]:
         n = self.journal_node if node is None else node
@@ -190,29 +255,85 @@ class Sweep:
         """What determines this sweep's record: its inputs and its speeds (a :meth:`select`-ed part has fewer)."""
         return {"inputs": self.inputs, "speeds_rpm": self.speeds_rpm.tolist()}
 
-    def regimes(self, node: int | None = None, *, cache: bool = True, **kwargs: Any) -> list[Regime | None]:
+    def reference_rule(self) -> str:
+        """What ``references="auto"`` means for this sweep: ``"at-rest"`` or ``"modes"`` (module docstring).
+
+        ``"at-rest"`` for a rotor with one oil film whose description gives its spring stand-in (the paper's
+        convention); ``"modes"`` otherwise.
+
+        Examples
+        --------
+        >>> from rotorlib.plots import example_sweep
+        >>> example_sweep().reference_rule()      # a rig-like record: one film, fn1 and fn2 at rest
+        'at-rest'
+        """
+        films = self._films()
+        # a record of the one-journal layout (no "spring" key) was always named at rest: keep it so
+        paper = len(films) == 1 and films[0].get("spring", True) is not None
+        return "at-rest" if paper and all(np.isfinite(self.fn_ref_hz)) else "modes"
+
+    def mode_references(self, n_modes: int = 8, *, cache: bool = True) -> ModeReferences:
+        """The recorded rotor's modes at each swept speed, films linearised there (:func:`mode_references`)."""
+        from .description import rotor_from_plain
+
+        if self.inputs.get("model") not in ("lmm", "fem"):
+            raise InputError(f"Sweep.mode_references: the sweep records no rotor model (model = "
+                             f"{self.inputs.get('model')!r}): allowed: a sweep made by rotorlib.sweep, or pass "
+                             "references=ModeReferences(...) to Sweep.regimes")
+        return mode_references(rotor_from_plain(self.inputs["rotor"]), self.speeds_rpm, self.inputs["model"],
+                               n_modes, cache=cache)
+
+    def _references(self, references: Any) -> ModeReferences | None:
+        """None for the paper's at-rest references, else the modes at each speed."""
+        if isinstance(references, ModeReferences):
+            if references.speeds_rpm.shape != self.speeds_rpm.shape or not np.allclose(
+                    references.speeds_rpm, self.speeds_rpm, rtol=1e-9, atol=0):
+                raise InputError(f"Sweep.regimes: references for {references.speeds_rpm.size} speeds "
+                                 f"({references.speeds_rpm[:3].tolist()}...): allowed: ModeReferences of this "
+                                 "sweep's speeds (Sweep.mode_references)")
+            return references
+        checks.choice(references, REFERENCES, "Sweep.regimes", "references")
+        rule = self.reference_rule() if references == "auto" else references
+        if rule == "at-rest":
+            if not all(np.isfinite(self.fn_ref_hz)):
+                raise InputError("Sweep.regimes: references = 'at-rest' needs a spring stand-in for every oil film "
+                                 "(fn_ref_hz is NaN): allowed: 'modes' or 'auto' for this rotor")
+            return None
+        return self.mode_references()
+
+    def regimes(self, node: int | None = None, *, references: str | ModeReferences = "auto", cache: bool = True,
+                **kwargs: Any) -> list[Regime | None]:
         """Motion regime at each speed from the orbit of ``node`` (default the journal); None for failed speeds.
 
-        Keyword arguments go to :func:`rotorlib.regimes.classify`; fn1 and fn2 references are ``fn_ref_hz``. The
-        longest period tested, ``n_max``, defaults to 8, or to ``revolutions // 3`` for a shorter record (the
-        classifier needs three Poincare points per class). For a stored sweep the result is memoized on disk
-        unless ``cache=False``.
+        ``references`` says what lines are named by (module docstring): ``"auto"`` (default; the rule of
+        :meth:`reference_rule`), ``"modes"`` (the rotor's modes at each speed, :meth:`mode_references`; a
+        :class:`ModeReferences` may be given instead) or ``"at-rest"`` (the paper's fn1 and fn2, ``fn_ref_hz``).
+        Keyword arguments go to :func:`rotorlib.regimes.classify`. The longest period tested, ``n_max``, defaults
+        to 8, or to ``revolutions // 3`` for a shorter record (the classifier needs three Poincare points per
+        class). For a stored sweep the result is memoized on disk unless ``cache=False``.
         """
         self._check_node(node, "Sweep.regimes")
         checks.keywords(kwargs, classify, "Sweep.regimes", taken=("x", "y", "samples_per_rev", "fr", "fn1_ref",
-                                                                  "fn2_ref"))
+                                                                  "fn2_ref", "modes"))
         kwargs.setdefault("n_max", min(8, self.revolutions // 3))
         fn1, fn2 = self.fn_ref_hz
+        refs = self._references(references)
 
         def compute() -> list[Regime | None]:
             x, y = (self.signal(d) for d in self._xy(node))
-            return [
-                classify(x[i], y[i], self.steps_per_rev, s / 60, fn1, fn2, **kwargs) if self.ok[i] else None
-                for i, s in enumerate(self.speeds_rpm)
-            ]
+            out: list[Regime | None] = []
+            for i, s in enumerate(self.speeds_rpm):
+                if not self.ok[i]:
+                    out.append(None)
+                elif refs is None:
+                    out.append(classify(x[i], y[i], self.steps_per_rev, s / 60, fn1, fn2, **kwargs))
+                else:
+                    out.append(classify(x[i], y[i], self.steps_per_rev, s / 60, modes=refs.at(i), **kwargs))
+            return out
 
-        return memoize("regimes", {**self.memo_inputs(), "node": node, "kwargs": kwargs}, compute,
-                       depends=__name__, cache=cache and self.stored)
+        key = {**self.memo_inputs(), "node": node, "kwargs": kwargs,
+               "references": "at-rest" if refs is None else refs.to_plain()}
+        return memoize("regimes", key, compute, depends=__name__, cache=cache and self.stored)
 
     def regime_table(self, node: int | None = None, regimes: list[Regime | None] | None = None,
                      **kwargs: Any) -> list[RegimeRow]:
@@ -272,8 +393,8 @@ class Sweep:
 
     @property
     def clearance(self) -> float:
-        """Radial clearance of the journal bearing (m)."""
-        return float(self.inputs["rotor"]["journal"]["clearance"])
+        """Radial clearance of the journal bearing (m), for a rotor with one oil film (else :meth:`clearance_at`)."""
+        return self.clearance_at(None)
 
     def harmonic_amplitude(self, dof: str | None = None, order: int = 1) -> np.ndarray:
         """Amplitude (m) of the ``order`` x fr component of one DOF at each speed (NaN where a speed failed).
@@ -386,19 +507,21 @@ def sweep(
     Parameters
     ----------
     rotor
-        The description (its journal is the oil film). Its unbalances are used as given unless ``loading`` picks
-        one of the paper's loading conditions.
+        The description (its oil films are integrated with their nonlinear forces). Its unbalances are used as
+        given unless ``loading`` picks one of the paper's loading conditions.
     speeds_rpm
         Speeds (rev/min), each > 0; a list, an array, or ``range(600, 15001, 50)``.
     model : {"lmm", "fem"}
     loading : {1, 2, None}
-        The paper's first (in-phase) or second (out-of-phase) loading condition (:func:`loading_condition`).
+        The paper's first (in-phase) or second (out-of-phase) loading condition (:func:`loading_condition`; the
+        rig's only: another rotor's unbalances are set with ``rotor.with_unbalance``).
     revolutions, discard
         Recorded revolutions (>= MIN_REVOLUTIONS) and discarded transient revolutions (whole numbers).
     steps_per_rev
         Newmark steps per revolution.
     dofs
-        Recorded DOFs, default journal and disc translations: ``x5, y5`` and those of the unbalanced nodes.
+        Recorded DOFs, default every film's and every unbalanced node's translations (``x5, y5, x3, y3, x4, y4``
+        for the rig).
     gamma
         Newmark parameter of Eq. (23), default 0 (the paper's).
     initial_offset
@@ -429,7 +552,7 @@ def sweep(
     ((2, 1024, 6), ('x5', 'y5', 'x3', 'y3', 'x4', 'y4'))
     """
     checks.rotor(rotor, "sweep", model=False)
-    if rotor.journal is None:
+    if not rotor.journals:
         raise InputError(f"sweep: {rotor.name} has no journal bearing: allowed: a rotor with a [journal] table "
                          "(a sweep integrates the oil film; modal or rotorlib.response need none)")
     # numbers only here ("3000" would convert); _check_common says what is wrong with their values
@@ -452,7 +575,7 @@ def sweep(
         rotor = loading_condition(rotor, loading)
     m = build_model(rotor, model, "oil")
     if dofs is None:
-        nodes = [rotor.journal.node] + [u.node for u in rotor.unbalances if u.node != rotor.journal.node]
+        nodes = [j.node for j in rotor.journals] + [u.node for u in rotor.unbalances]
         dofs = tuple(f"{d}{n}" for n in dict.fromkeys(nodes) for d in ("x", "y"))
     dofs = tuple(dofs)
     for d in dofs:
@@ -508,14 +631,19 @@ def sweep(
             err = p.error(i)
             if err is not None:
                 errors[float(p.speeds_rpm[i])] = str(err)
+    stand_ins = all(j.spring is not None and not j.spring.tabulated for j in rotor.journals)
+    fn_ref = reference_frequencies(rotor, model) if stand_ins else (float("nan"), float("nan"))
     out = Sweep(speeds, dofs, q, int(steps_per_rev), int(revolutions), int(discard), status, errors, newton,
-                inputs, reference_frequencies(rotor, model))
+                inputs, fn_ref)
     out.stored = write_entry(path, out.save)
     return out
 
 
 def reference_frequencies(rotor: Rotor, model: str = "lmm") -> tuple[float, float]:
-    """The paper's fn1 and fn2: first two natural frequencies at rest with the journal as its spring (Hz).
+    """The paper's fn1 and fn2: first two natural frequencies at rest with every film as its spring stand-in (Hz).
+
+    Needs the stand-in (``spring``) of every film in the description; the rotor's own modes at speed, which need
+    none, are :func:`mode_references`.
 
     Examples
     --------
@@ -528,6 +656,74 @@ def reference_frequencies(rotor: Rotor, model: str = "lmm") -> tuple[float, floa
     f = modal(rotor, 0.0, model=model, journal="spring").frequencies_hz
     # at rest each lateral mode is an x/y pair: modes 1 and 2 are entries 0 and 2
     return float(f[0]), float(f[2])
+
+
+@dataclass(frozen=True)
+class ModeReferences:
+    """The rotor's modes at each speed of a sweep (:func:`mode_references`): what ``"modes"`` naming reads.
+
+    Attributes
+    ----------
+    speeds_rpm : ndarray
+    eigenvalues : ndarray
+        ``(n_speeds, n_modes)`` complex eigenvalues (1/s) of the lowest underdamped modes, ascending in frequency;
+        NaN where a speed has fewer.
+    whirl : ndarray
+        ``(n_speeds, n_modes)`` whirl sense of each, ``"FW"``, ``"BW"``, ``"--"`` (``""`` where NaN).
+    """
+
+    speeds_rpm: np.ndarray
+    eigenvalues: np.ndarray
+    whirl: np.ndarray
+
+    @property
+    def frequencies_hz(self) -> np.ndarray:
+        """Damped natural frequencies (Hz)."""
+        return self.eigenvalues.imag / (2 * np.pi)
+
+    def at(self, i: int) -> list[ModeLine]:
+        """The modes at speed ``i``, each labelled by its number within its whirl sense: ``"mode 1 FW"``, ...
+
+        Examples
+        --------
+        >>> refs = ModeReferences(np.array([3000.0]), np.array([[-1 + 150j, -2 + 160j, -1 + 600j]]),
+        ...                       np.array([["BW", "FW", "FW"]], dtype=object))
+        >>> [(m.label, round(m.freq_hz, 1)) for m in refs.at(0)]
+        [('mode 1 BW', 23.9), ('mode 1 FW', 25.5), ('mode 2 FW', 95.5)]
+        """
+        seen: dict[str, int] = {}
+        out = []
+        for lam, w in zip(self.eigenvalues[i], self.whirl[i], strict=True):
+            if not np.isfinite(lam) or not w:
+                continue
+            seen[w] = seen.get(w, 0) + 1
+            out.append(ModeLine(f"mode {seen[w]} {w}", float(lam.imag / (2 * np.pi)), str(w), float(lam.real)))
+        return out
+
+    def to_plain(self) -> dict[str, Any]:
+        """JSON form (a memo key)."""
+        return {"speeds_rpm": self.speeds_rpm.tolist(), "re": np.real(self.eigenvalues).tolist(),
+                "im": np.imag(self.eigenvalues).tolist(), "whirl": [list(map(str, w)) for w in self.whirl]}
+
+
+def mode_references(rotor: Rotor, speeds_rpm, model: str = "lmm", n_modes: int = 8, *,
+                    cache: bool = True) -> ModeReferences:
+    """The rotor's own damped modes at each speed, every oil film linearised at that speed's static equilibrium.
+
+    The references of ``"modes"`` naming (:meth:`Sweep.regimes`): :func:`rotorlib.stability.stability_map`'s
+    lowest ``n_modes`` underdamped modes, ascending in frequency, forward/backward tagged. No stand-in is used.
+
+    Examples
+    --------
+    >>> from rotorlib import load_rotor
+    >>> refs = mode_references(load_rotor("data/rig.toml"), [12000], n_modes=4)
+    >>> [(m.label, round(m.freq_hz, 1)) for m in refs.at(0)][:2]
+    [('mode 1 BW', 26.1), ('mode 1 FW', 27.5)]
+    """
+    from .stability import stability_map
+
+    sm = stability_map(rotor, speeds_rpm, model, n_modes, cache=cache)
+    return ModeReferences(np.asarray(sm.speeds_rpm, dtype=float), sm.eigenvalues, sm.whirl)
 
 
 def _chunks(n: int, target: int = 24) -> list[slice]:
