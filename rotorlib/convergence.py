@@ -192,13 +192,14 @@ def step_study(
     loading: int | None = None,
     revolutions: int = 100,
     discard: int = 200,
+    node: int | None = None,
     cache: bool = False,
 ) -> StepStudy:
     """Run one sweep per step count and a reference sweep, and keep the steady-state quantities of each.
 
     Every run is :func:`rotorlib.sweeps.sweep` with the same inputs but ``steps_per_rev`` (each speed starts from
-    its static equilibrium, discards ``discard`` revolutions and records ``revolutions``). Only the journal's x and
-    y are recorded.
+    its static equilibrium, discards ``discard`` revolutions and records ``revolutions``). Only the x and y of one
+    journal are recorded.
 
     Parameters
     ----------
@@ -212,6 +213,8 @@ def step_study(
         The finer step count they are compared with (larger than every one of ``steps``).
     model, loading, revolutions, discard
         As in :func:`rotorlib.sweeps.sweep` (``revolutions`` >= 24: the regime classifier needs them).
+    node
+        The journal whose orbit is judged: the node of one of the rotor's oil films (default: the only one).
     cache
         Keep the study (its reduced results, not the records) on disk with :func:`rotorlib.cache.memoize`, keyed
         by every argument and the source of this module and what it imports; the sweeps themselves are never
@@ -238,9 +241,15 @@ def step_study(
         raise InputError(f"step_study: reference_steps = {reference_steps!r}: allowed: an integer larger than "
                          f"every compared step count (here > {steps[-1]})")
     speeds = np.atleast_1d(np.asarray(speeds_rpm, dtype=float))
-    j = rotor.journal.node if rotor.journal is not None else None
-    if j is None:
+    films = [b.node for b in rotor.journals]
+    if not films:
         raise InputError(f"{rotor.name}: step_study needs a rotor with a journal bearing")
+    if node is None and len(films) > 1:
+        raise InputError(f"step_study: {rotor.name} has {len(films)} oil films (nodes {films}): allowed: node = one "
+                         "of them")
+    if node is not None and node not in films:
+        raise InputError(f"step_study: node = {node!r}: allowed: the node of an oil film, one of {films}")
+    j = films[0] if node is None else int(node)
     dofs = (f"x{j}", f"y{j}")
 
     def run() -> StepStudy:
@@ -249,7 +258,7 @@ def step_study(
             s = sweep(rotor, speeds, model=model, loading=loading, revolutions=revolutions, discard=discard,
                       steps_per_rev=n, dofs=dofs, cache=False, progress=False)
             pp[n] = np.stack([s.peak_to_peak(d) for d in dofs], axis=1)
-            regs[n] = s.regimes()
+            regs[n] = s.regimes(j)
             newton[n] = s.newton_mean
             errors[n] = dict(s.errors)
         return StepStudy(speeds, steps, int(reference_steps), int(revolutions), int(discard), dofs, pp, regs,
@@ -257,5 +266,5 @@ def step_study(
 
     inputs = {"rotor": rotor.to_dict(), "speeds_rpm": speeds.tolist(), "steps": list(steps),
               "reference_steps": int(reference_steps), "model": model, "loading": loading,
-              "revolutions": int(revolutions), "discard": int(discard)}
+              "revolutions": int(revolutions), "discard": int(discard), "node": j}
     return memoize("step_study", inputs, run, depends=__name__, cache=cache)

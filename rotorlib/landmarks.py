@@ -34,7 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import InputError
-from .regimes import CATEGORIES, Regime, RegimeRow
+from .regimes import CATEGORIES, Regime, RegimeRow, is_category
 from .signal import component_coefficients, component_sort_key, mask_runs
 
 __all__ = ["Landmarks", "features_over", "involving", "landmarks", "response_peaks", "speed_ranges",
@@ -47,19 +47,21 @@ def _category(regime: Regime | str | None, where: str) -> str | None:
     """The category of one speed: a Regime's, a category given as such (checked), None for a failed speed."""
     if regime is None or isinstance(regime, Regime):
         return None if regime is None else regime.category
-    if isinstance(regime, str) and regime in CATEGORIES:
+    if is_category(regime):
         return regime
     what = repr(regime) if isinstance(regime, str) else f"a {type(regime).__name__}"
-    raise InputError(f"{where} is {what}: allowed: a Regime, a category ({', '.join(CATEGORIES)}) or None (failed)")
+    raise InputError(f"{where} is {what}: allowed: a Regime, a category ({', '.join(CATEGORIES)}, 'decaying' or "
+                     "mode labels such as 'mode 1 FW') or None (failed)")
 
 
 def involving(regime: Regime | str | None, what: str) -> bool:
-    """Whether the motion of one speed involves ``what``: ``"fn1"``, ``"fn2"`` or ``"synchronous"``.
+    """Whether the motion of one speed involves ``what``: ``"fn1"``, ``"fn2"``, ``"synchronous"`` or a mode.
 
     ``"fn1"`` holds for the categories ``fn1`` and ``fn1+fn2``, ``"fn2"`` for ``fn2`` and ``fn1+fn2``,
-    ``"synchronous"`` for ``synchronous`` only (period-1 motion). ``regime`` is a
-    :class:`~rotorlib.regimes.Regime` (its :attr:`~rotorlib.regimes.Regime.category` is read), or a category
-    itself (one of :data:`rotorlib.regimes.CATEGORIES`); a failed speed (None) involves nothing.
+    ``"synchronous"`` for ``synchronous`` only (period-1 motion); a mode label (``"mode 1 FW"``, naming by modes)
+    for the categories that contain it. ``regime`` is a :class:`~rotorlib.regimes.Regime` (its
+    :attr:`~rotorlib.regimes.Regime.category` is read), or a category itself
+    (:func:`rotorlib.regimes.is_category`); a failed speed (None) and a ``"decaying"`` transient involve nothing.
 
     Examples
     --------
@@ -68,9 +70,12 @@ def involving(regime: Regime | str | None, what: str) -> bool:
     ('fn1+fn2', True, True, False, False)
     >>> involving("fn1+fn2", "fn2"), involving("other", "fn1"), involving("synchronous", "synchronous")
     (True, False, True)
+    >>> involving("mode 1 FW+mode 2 FW", "mode 2 FW"), involving("decaying", "mode 1 FW")
+    (True, False)
     """
-    if what not in _WHAT:
-        raise InputError(f"involving: what = {what!r}: allowed: one of {', '.join(_WHAT)}")
+    if what not in _WHAT and not (is_category(what) and what.startswith("mode ") and "+" not in what):
+        raise InputError(f"involving: what = {what!r}: allowed: one of {', '.join(_WHAT)} or a mode label such as "
+                         "'mode 1 FW'")
     cat = _category(regime, "involving: regime")
     if cat is None:
         return False

@@ -569,7 +569,7 @@ def _fn_pair(fn_ref_hz: Sequence[float | None] | None, where: str) -> tuple[floa
 
 def _sweep_clearance(sw: Sweep) -> float | None:
     try:
-        return float(sw.inputs["rotor"]["journal"]["clearance"])
+        return sw.clearance  # the only film's (several films: None, as for a record without one)
     except (KeyError, TypeError, ValueError):
         return None
 

@@ -1,0 +1,235 @@
+"""Sweeps and regime names on any rotor (issue #14, scope item 5).
+
+* naming by the rotor's own modes at the running speed: a gyroscopically stiffened disc's whirl, which sits at its
+  forward mode at speed and far from its frequency at rest, is named by that mode (the paper's at-rest references
+  name it "fn2": the issue's complaint); the modes come from the films linearised at each speed
+  (:func:`rotorlib.sweeps.mode_references` equals :func:`rotorlib.stability.linear_stability`, a second path);
+* a decaying transient is never named whirl: a 25 Hz line decaying at -1 1/s is ``"decaying"`` with its rate
+  measured, the same line growing at +0.5 1/s is the mode's whirl;
+* the rig is unchanged: its categories equal those of the base commit 5d3f1a8, and the rule that keeps it on the
+  paper's at-rest references is shown to be needed (its modes at speed would rename speeds);
+* several films: ``journal_nodes``, ``journal_node`` refused with a pointer to it, the loading conditions refused
+  for other rotors.
+
+Synthetic records are sums of sinusoids at 128 samples per revolution over 100 revolutions (exact, so the
+tolerances below are those of the spectral estimates, stated where used).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from rotorlib import load_rotor
+from rotorlib.errors import InputError
+from rotorlib.landmarks import involving
+from rotorlib.plots import example_sweep
+from rotorlib.regimes import DECAY_FRACTION
+from rotorlib.stability import linear_stability
+from rotorlib.sweeps import ModeReferences, Sweep, loading_condition, mode_references, sweep
+
+N, R = 128, 100
+
+
+def _record(speeds_rpm, lines, films=None):
+    """A Sweep of journal orbits: a 1x circle of 20 um plus forward ``lines`` [(amp m, freq Hz, rate 1/s)] per speed.
+
+    ``films`` are the recorded rotor's oil films (``Rotor.to_dict`` form); default one film without a stand-in.
+    """
+    speeds = np.asarray(speeds_rpm, dtype=float)
+    q = np.empty((len(speeds), N * R, 2))
+    for i, s in enumerate(speeds):
+        t = np.arange(N * R) / (N * s / 60)
+        z = 20e-6 * np.exp(2j * np.pi * s / 60 * t)
+        for amp, f, rate in lines[i]:
+            z = z + amp * np.exp(rate * t) * np.exp(2j * np.pi * f * t)
+        q[i, :, 0], q[i, :, 1] = z.real, z.imag - 40e-6
+    films = films if films is not None else [{"node": 5, "clearance": 3e-4, "spring": None}]
+    inputs = {"model": "synthetic", "rotor": {"journals": films}}
+    return Sweep(speeds, ("x5", "y5"), q, N, R, 200, np.zeros(len(speeds), dtype=int), {}, np.ones(len(speeds)),
+                 inputs, (float("nan"), float("nan")))
+
+
+def _tilting_disc_modes(speeds_rpm, f0=20.0, jp_over_jd=0.3, f_translation=45.0):
+    """Closed-form modes of a rigid disc tilting on a stiffness (at rest ``f0``) plus a translational mode.
+
+    The gyroscopic moment splits the tilting mode: ``w^2 - (Jp/Jd) Omega w - w0^2 = 0`` gives the forward
+    frequency ``((Jp/Jd) Omega + sqrt(((Jp/Jd) Omega)^2 + 4 w0^2)) / 2`` (rising with speed) and the backward one
+    with the sign of the first term changed; the translational mode keeps ``f_translation`` both ways.
+    """
+    speeds = np.asarray(speeds_rpm, dtype=float)
+    w0 = 2 * np.pi * f0
+    g = jp_over_jd * speeds * np.pi / 30
+    root = np.sqrt(g**2 + 4 * w0**2)
+    fw, bw = (g + root) / 2 / (2 * np.pi), (-g + root) / 2 / (2 * np.pi)
+    ft = np.full_like(speeds, f_translation)
+    freqs = np.stack([bw, fw, ft, ft], axis=1)  # ascending at these speeds (bw < f0 < fw < f_translation)
+    lam = -1.0 + 2j * np.pi * freqs
+    whirl = np.array([["BW", "FW", "BW", "FW"]] * len(speeds), dtype=object)
+    return ModeReferences(speeds, lam, whirl)
+
+
+# ------------------------------------------------------------------------------------------------------------------
+# naming by the modes at speed
+# ------------------------------------------------------------------------------------------------------------------
+
+
+def test_a_gyroscopically_stiffened_whirl_is_named_by_its_forward_mode_at_speed():
+    speeds = [4000.0, 6000.0]
+    refs = _tilting_disc_modes(speeds)
+    fw = refs.frequencies_hz[:, 1]
+    # closed form at 6,000 rev/min: 40.0 Hz forward (twice the 20 Hz at rest), 10.0 Hz backward
+    assert fw[1] == pytest.approx(40.0, rel=1e-3) and refs.frequencies_hz[1, 0] == pytest.approx(10.0, rel=1e-3)
+    # a whirl at the forward mode, 2 % above it (the film shifts it), 30 um, steady
+    sw = dataclasses.replace(_record(speeds, [[(30e-6, 1.02 * f, 0.0)] for f in fw]), fn_ref_hz=(20.0, 45.0))
+    regs = sw.regimes(references=refs, cache=False)
+    assert [r.category for r in regs] == ["mode 1 FW", "mode 1 FW"]
+    assert [r.mode_labels for r in regs] == [("mode 1 FW", None)] * 2
+    # its line is the fn1 base of the names; bin 0.5 Hz (100 revolutions at 6,000 rev/min): within a tenth of it
+    assert regs[1].fn1_hz == pytest.approx(1.02 * fw[1], abs=0.05)
+    # the paper's at-rest references (20 Hz, 45 Hz) leave the 33.0 Hz line of 4,000 rev/min between the fn1 band
+    # (up to 1.5 x 20 Hz) and the fn2 band (from 0.75 x 45 Hz) and put the 40.8 Hz line of 6,000 rev/min in the fn2
+    # band: "other" and "fn2", the issue's complaint
+    assert fw[0] * 1.02 == pytest.approx(33.0, abs=0.1)
+    assert [r.category for r in sw.regimes(references="at-rest", cache=False)] == ["other", "fn2"]
+
+
+def test_two_modes_are_named_each_by_its_own_and_a_backward_line_by_a_backward_mode():
+    speeds = [6000.0]
+    refs = _tilting_disc_modes(speeds)
+    f_bw, f_fw = refs.frequencies_hz[0, :2]
+    both = _record(speeds, [[(30e-6, f_fw, 0.0), (10e-6, 45.3, 0.0)]])
+    r = both.regimes(references=refs, cache=False)[0]
+    assert r.category == "mode 1 FW+mode 2 FW" and involving(r, "mode 2 FW") and not involving(r, "fn1")
+    # a backward whirl (x + iy turning as exp(-i w t)) at 10.5 Hz: the backward tilting mode, not the 1.6x farther FW
+    sw = _record(speeds, [[]])
+    t = np.arange(N * R) / (N * 100.0)
+    sw.q[0, :, 0] += 30e-6 * np.cos(2 * np.pi * 1.05 * f_bw * t)
+    sw.q[0, :, 1] -= 30e-6 * np.sin(2 * np.pi * 1.05 * f_bw * t)
+    assert sw.regimes(references=refs, cache=False)[0].category == "mode 1 BW"
+
+
+def test_mode_references_are_the_linearised_modes_at_each_speed(rig):
+    speeds = [3000.0, 12000.0]
+    refs = mode_references(rig, speeds, n_modes=6)
+    for i, s in enumerate(speeds):
+        ls = linear_stability(rig, s)  # second path: the film linearised at this speed's equilibrium
+        for m in refs.at(i):
+            k = int(m.label.split()[1])
+            j = ls.branch(m.whirl, k)
+            # the same eigenproblem: equal to round-off (1e-9 relative)
+            assert m.freq_hz == pytest.approx(ls.modes.frequencies_hz[j], rel=1e-9)
+    # the first forward mode at 12,000 rev/min is the one that grows (the rig's threshold lies below it)
+    assert next(m for m in refs.at(1) if m.label == "mode 1 FW").real > 0
+
+
+def test_a_sweep_of_the_rig_gives_its_modes_and_the_rule():
+    sw = sweep(load_rotor("data/rig.toml"), [3000.0], revolutions=16, discard=2, steps_per_rev=64, cache=False)
+    assert sw.reference_rule() == "at-rest" and sw.journal_nodes == (5,) and sw.journal_node == 5
+    assert sw.clearance == sw.clearance_at(5) == 3e-4
+    assert [m.label for m in sw.mode_references(n_modes=4).at(0)][:2] == ["mode 1 FW", "mode 1 BW"]
+    # the rig records its film and both disc nodes by default
+    assert sw.dofs == ("x5", "y5", "x3", "y3", "x4", "y4")
+
+
+# ------------------------------------------------------------------------------------------------------------------
+# decaying transients
+# ------------------------------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("rate, category", [(-1.0, "decaying"), (0.5, "mode 1 FW")])
+def test_a_decaying_25_hz_line_is_not_whirl_a_growing_one_is(rate, category):
+    refs = ModeReferences(np.array([3000.0]), np.array([[-2 + 2j * np.pi * 23.0, -1 + 2j * np.pi * 24.0]]),
+                          np.array([["BW", "FW"]], dtype=object))
+    sw = _record([3000.0], [[(10e-6, 25.0, rate)]])
+    r = sw.regimes(references=refs, cache=False)[0]
+    assert r.category == category
+    # the rate of an exact exponential line, from the Hann spectra of the record's two halves: exact up to the
+    # leakage of the 1x line (0.5 % here, measured -1.0000 and 0.5000 to 1e-4)
+    assert r.growth_rate == pytest.approx(rate, abs=5e-3)
+    span = (R - 1) // 2 / 50.0  # s between the halves
+    assert r.line_ratio == pytest.approx(math.exp(rate * span), rel=1e-2)
+    assert r.decaying == (r.line_ratio < DECAY_FRACTION) == (rate < 0)
+    assert not involving(r, "mode 1 FW") if rate < 0 else involving(r, "mode 1 FW")
+
+
+def test_the_paper_naming_keeps_its_name_and_shows_the_rate():
+    """With the paper's references a decaying line keeps its Table 5 name; its rate is measured all the same."""
+    s = example_sweep((3000.0,), revolutions=R, steps_per_rev=N, whip_from_rpm=1e9)
+    t = s.time(0) - s.time(0)[0]
+    s.q[0, :, 0] += 10e-6 * np.exp(-t) * np.cos(2 * np.pi * 25 * t)
+    s.q[0, :, 1] += 10e-6 * np.exp(-t) * np.sin(2 * np.pi * 25 * t)
+    r = s.regimes(cache=False)[0]
+    assert s.reference_rule() == "at-rest" and r.category == "fn1" and r.decaying
+    assert r.growth_rate == pytest.approx(-1.0, abs=5e-3)
+
+
+# ------------------------------------------------------------------------------------------------------------------
+# the rig unchanged
+# ------------------------------------------------------------------------------------------------------------------
+
+# Provenance: categories of `Sweep.regimes(5)` at the base commit 5d3f1a8 (its `Sweep.regimes()` raised KeyError
+# 'journal' on a fresh sweep: Rotor.to_dict holds "journals"; node 5 given explicitly classifies the same orbit),
+# on `sweep(rig, np.arange(600, 16001, 200), loading=lc, revolutions=100, discard=200)`, notebooks 05/06 at
+# QUICK resolution, run on 2026-12-19. Each speed starts from its own equilibrium, so these speeds alone give the
+# same records. At this commit the whole 78-speed sweeps of both conditions give the base's categories and
+# features at every speed.
+BASE = {
+    1: {2800.0: "fn1", 3600.0: "synchronous", 4600.0: "other", 6000.0: "fn1"},
+    2: {3200.0: "fn1+fn2", 12000.0: "fn1+fn2", 12600.0: "fn2", 13000.0: "fn2"},
+}
+
+
+@pytest.fixture(scope="module")
+def rig_sweeps():
+    rig = load_rotor("data/rig.toml")
+    return {lc: sweep(rig, sorted(BASE[lc]), loading=lc, revolutions=100, discard=200, cache=False) for lc in BASE}
+
+
+@pytest.mark.parametrize("lc", sorted(BASE))
+def test_the_rig_keeps_its_categories(rig_sweeps, lc):
+    sw = rig_sweeps[lc]
+    assert sw.reference_rule() == "at-rest"
+    assert dict(zip(sw.speeds_rpm.tolist(), (r.category for r in sw.regimes(cache=False)), strict=True)) == BASE[lc]
+
+
+def test_the_rule_is_needed_the_rigs_modes_at_speed_would_rename_it(rig_sweeps):
+    """Named by its linearised modes the rig would change: the reason for the at-rest rule (sweeps module)."""
+    lc1 = dict(zip(rig_sweeps[1].speeds_rpm.tolist(), rig_sweeps[1].regimes(references="modes", cache=False),
+                   strict=True))
+    lc2 = dict(zip(rig_sweeps[2].speeds_rpm.tolist(), rig_sweeps[2].regimes(references="modes", cache=False),
+                   strict=True))
+    # 6,000 rev/min (whip at 27.7 Hz): the film splits the first mode into two forward modes 25.5 and 27.5 Hz at
+    # this speed, and the whip is nearest the second of them
+    assert lc1[6000.0].category == "mode 2 FW"
+    # the second-mode lines of the second condition die away over the record (keep 0.61-0.70 of their amplitude
+    # from one half to the other, measured): a transient, where Table 5 names fn2
+    for s in (12600.0, 13000.0):
+        assert lc2[s].category == "decaying" and lc2[s].line_ratio < DECAY_FRACTION and lc2[s].growth_rate < -1
+
+
+# ------------------------------------------------------------------------------------------------------------------
+# several films, the rig's loading conditions
+# ------------------------------------------------------------------------------------------------------------------
+
+
+def test_several_films_have_journal_nodes_and_refuse_a_single_journal_node():
+    films = [{"node": 1, "clearance": 5e-5, "spring": None}, {"node": 3, "clearance": 4e-5, "spring": None}]
+    sw = _record([3000.0], [[]], films)
+    assert sw.journal_nodes == (1, 3) and sw.reference_rule() == "modes"
+    with pytest.raises(InputError, match=r"2 oil films \(nodes \[1, 3\]\).*Sweep.journal_nodes"):
+        _ = sw.journal_node
+    assert sw.clearance_at(3) == 4e-5 and sw.clearance_at(2) == 4e-5  # no film at 2: the tightest film's
+    with pytest.raises(InputError, match="references = 'at-rest' needs a spring stand-in"):
+        sw.regimes(5, references="at-rest")
+
+
+def test_loading_conditions_are_the_rigs_only():
+    jeffcott = load_rotor("data/jeffcott_two_journals.toml")
+    with pytest.raises(InputError, match=r"1 unbalances and 2 oil films: allowed: the paper's rig .*with_unbalance"):
+        loading_condition(jeffcott, 1)
+    with pytest.raises(InputError, match="with_unbalance"):
+        sweep(jeffcott, [3000.0], loading=2, cache=False)
