@@ -690,6 +690,9 @@ class RegimeRow(NamedTuple):
     step_rpm : float or None
         Grid step of the sweep (median spacing), the uncertainty of every boundary; None for one
         speed.
+    growth_range : tuple of float or None
+        For a ``"decaying"`` row, the lowest and highest growth rate (1/s) of its lines
+        (:attr:`Regime.growth_rate`); None for the other rows.
     """
 
     speed_from: float
@@ -699,6 +702,7 @@ class RegimeRow(NamedTuple):
     features: tuple[str, ...]
     n_speeds: int
     step_rpm: float | None
+    growth_range: tuple[float, float] | None = None
 
 
 class Onset(NamedTuple):
@@ -756,9 +760,12 @@ def regime_table(
             group = regs[start:i]
             kinds = tuple(k for k in KINDS if any(r.kind == k for r in group))
             feats = tuple(sorted({f for r in group for f in r.features}, key=component_sort_key))
+            rates = [r.growth_rate for r in group if r.growth_rate is not None]
+            growth = (min(rates), max(rates)) if cats[start] == "decaying" and rates else None
             rows.append(
                 RegimeRow(
-                    float(s[start]), float(s[i - 1]), cats[start], kinds, feats, i - start, step
+                    float(s[start]), float(s[i - 1]), cats[start], kinds, feats, i - start, step,
+                    growth,
                 )
             )
             start = i
@@ -791,8 +798,8 @@ def onset_speeds(
 def format_regime_table(rows: Sequence[RegimeRow]) -> str:
     """Aligned plain-text table of :func:`regime_table` rows, speeds rounded to integer rev/min.
 
-    Features are listed as in the paper (``fr, fn1, 2fr, fr-fn1``); the last line states the
-    boundary convention and the grid step.
+    Features are listed as in the paper (``fr, fn1, 2fr, fr-fn1``), followed for a ``"decaying"``
+    row by its lines' growth rates; the last line states the boundary convention and the grid step.
 
     Examples
     --------
@@ -804,6 +811,9 @@ def format_regime_table(rows: Sequence[RegimeRow]) -> str:
      600 - 2720      synchronous  period-1        fr, 2fr
     2730 - 3250      fn1          quasi-periodic  fr, fn1, 2fr, fr-fn1
     ranges run from the first to the last computed speed; grid step 10 rev/min
+    >>> dying = RegimeRow(3300.0, 3400.0, "decaying", ("quasi-periodic",), ("fr", "fn1"), 2, 100.0, (-1.2, -0.9))
+    >>> print(format_regime_table([dying]).splitlines()[1])
+    3300 - 3400      decaying  quasi-periodic  fr, fn1; decaying at -1.2 to -0.9 1/s
     """
     if isinstance(rows, RegimeRow | str | Mapping) or not isinstance(rows, Iterable):
         raise InputError(f"format_regime_table: rows = {rows!r:.60}: allowed: a list of RegimeRow "
@@ -818,8 +828,15 @@ def format_regime_table(rows: Sequence[RegimeRow]) -> str:
     hi = [str(round(r.speed_to)) for r in rows]
     w_lo = max([0] + [len(v) for v in lo])
     w_hi = max([0] + [len(v) for v in hi])
+    def feats(r: RegimeRow) -> str:
+        text = ", ".join(r.features)
+        if r.growth_range is not None:
+            low, high = r.growth_range
+            text += f"; decaying at {low:.2g} 1/s" if low == high else f"; decaying at {low:.2g} to {high:.2g} 1/s"
+        return text
+
     cells = [
-        (f"{a:>{w_lo}} - {b:>{w_hi}}", r.category, ", ".join(r.kinds), ", ".join(r.features))
+        (f"{a:>{w_lo}} - {b:>{w_hi}}", r.category, ", ".join(r.kinds), feats(r))
         for a, b, r in zip(lo, hi, rows, strict=True)
     ]
     head = ("speed (rev/min)", "category", "kinds", "frequency features")

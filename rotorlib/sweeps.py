@@ -77,7 +77,7 @@ def require_two_disc_rotor(rotor: Rotor, who: str) -> Rotor:
         raise InputError(f"{who}: got {type(rotor).__name__}: allowed: a Rotor (rotorlib.load_rotor)")
     films = len(rotor.journals)
     if films != 1 or len(rotor.unbalances) != 2:
-        journals = "no journal bearing" if not films else "1 journal bearing" if films == 1 else f"{films} oil films"
+        journals = "no journal bearing" if not films else "a journal bearing" if films == 1 else f"{films} oil films"
         raise InputError(f"{who}: {rotor.name} has {len(rotor.unbalances)} unbalances and {journals}: allowed: a "
                          "rotor with a journal bearing and two disc unbalances (the paper's rig: one oil film)")
     return rotor

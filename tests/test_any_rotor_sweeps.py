@@ -27,7 +27,7 @@ from rotorlib import load_rotor
 from rotorlib.errors import InputError
 from rotorlib.landmarks import involving
 from rotorlib.plots import example_sweep
-from rotorlib.regimes import DECAY_FRACTION
+from rotorlib.regimes import DECAY_FRACTION, format_regime_table
 from rotorlib.stability import linear_stability
 from rotorlib.sweeps import ModeReferences, Sweep, loading_condition, mode_references, sweep
 
@@ -154,6 +154,18 @@ def test_a_decaying_25_hz_line_is_not_whirl_a_growing_one_is(rate, category):
     assert r.line_ratio == pytest.approx(math.exp(rate * span), rel=1e-2)
     assert r.decaying == (r.line_ratio < DECAY_FRACTION) == (rate < 0)
     assert not involving(r, "mode 1 FW") if rate < 0 else involving(r, "mode 1 FW")
+
+
+def test_a_decaying_row_of_the_regime_table_shows_its_rate():
+    speeds = [3000.0, 3100.0]
+    lam = np.array([[-2 + 2j * np.pi * 23.0, -1 + 2j * np.pi * 24.0]] * 2)
+    refs = ModeReferences(np.array(speeds), lam, np.array([["BW", "FW"]] * 2, dtype=object))
+    sw = _record(speeds, [[(10e-6, 25.0, -1.0)], [(10e-6, 25.5, -2.0)]])
+    (row,) = sw.regime_table(references=refs, cache=False)
+    assert row.category == "decaying" and row.n_speeds == 2
+    # the same exact-exponential estimate as above (5e-3 1/s)
+    assert row.growth_range == pytest.approx((-2.0, -1.0), abs=5e-3)
+    assert "decaying at -2 to -1 1/s" in format_regime_table([row])
 
 
 def test_the_paper_naming_keeps_its_name_and_shows_the_rate():
