@@ -18,12 +18,15 @@ Naming the motion (:meth:`Sweep.regimes`) needs reference frequencies, chosen by
   linear stand-in its description gives (:func:`reference_frequencies`), and the paper's categories ``fn1``,
   ``fn2``, ``fn1+fn2``, ``other`` (Table 5).
 * ``"auto"`` (the default), an explicit rule: ``"at-rest"`` for a rotor with **one** oil film whose description
-  gives its spring stand-in (the paper's rig and Cases 2-3: the paper's own convention, Sect. 3, so that every
-  regime table, landmark and Table 5 comparison of the notebooks keeps its categories); ``"modes"`` for every other
-  rotor (several films, or a film without a stand-in). Either can be asked for explicitly on any rotor that allows
-  it. On the rig the two disagree (its linearised modes at speed split fn2 into a backward and a forward branch
-  and its second-mode lines of the second loading condition decay over the record; tests/test_any_rotor_sweeps.py
-  shows both), which is why the rule keeps the paper's rotors on the paper's references.
+  gives its spring stand-in (``data/rig.toml`` and ``data/case2_muszynska.toml``: the paper's own convention, Sect.
+  4, fn1 and fn2 of the rotor with the right bearing as a spring, so that every regime table, landmark and Table 5
+  comparison of the notebooks keeps its categories); ``"modes"`` for every other rotor (several films, or a film
+  without a stand-in). Either can be asked for explicitly (``references=``) on any rotor that allows it. On the rig
+  the two disagree: with its film linearised, the first mode splits into two forward modes (25.5 and 27.5 Hz at
+  6,000 rev/min) and the first loading condition's whip at 27.7 Hz is nearest the second; the second loading
+  condition's second-mode lines at 12,000-13,000 rev/min keep only 0.46-0.70 of their amplitude from one half of
+  the record to the other and are ``"decaying"`` where Table 5 names fn2 (tests/test_any_rotor_sweeps.py). That is
+  why the rule keeps the paper's rotors on the paper's references.
 """
 
 from __future__ import annotations
