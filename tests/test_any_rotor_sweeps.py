@@ -19,10 +19,12 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import types
 
 import numpy as np
 import pytest
 
+import rotorlib.sweeps as sweeps_module
 from rotorlib import load_rotor
 from rotorlib.errors import InputError
 from rotorlib.landmarks import involving
@@ -245,3 +247,23 @@ def test_loading_conditions_are_the_rigs_only():
         loading_condition(jeffcott, 1)
     with pytest.raises(InputError, match="with_unbalance"):
         sweep(jeffcott, [3000.0], loading=2, cache=False)
+
+
+def test_a_sweep_of_several_films_records_every_film_by_default(monkeypatch):
+    """The DOFs a sweep records: every film's x and y, then the unbalanced nodes (the integration itself is the
+    lead's compiled core for several films; here it is replaced by a stub that records what it was asked for)."""
+    asked = {}
+
+    def fake_batch(m, speeds, revolutions, steps_per_rev, discard, dofs, scheme, init, contact, velocities, out):
+        asked["dofs"] = dofs
+        out[:] = 0.0
+        return types.SimpleNamespace(status=np.zeros(len(speeds), dtype=int), newton_mean=np.ones(len(speeds)),
+                                     speeds_rpm=np.asarray(speeds), error=lambda i: None)
+
+    monkeypatch.setattr(sweeps_module, "_initial_states", lambda m, speeds, how, offset: np.zeros((len(speeds), 2)))
+    monkeypatch.setattr(sweeps_module, "integrate_batch", fake_batch)
+    jeffcott = load_rotor("data/jeffcott_two_journals.toml")
+    sw = sweep(jeffcott, [3000.0], revolutions=16, discard=2, steps_per_rev=64, cache=False)
+    assert asked["dofs"] == sw.dofs == ("x1", "y1", "x3", "y3", "x2", "y2")
+    assert sw.journal_nodes == (1, 3) and sw.reference_rule() == "modes"
+    assert all(math.isnan(f) for f in sw.fn_ref_hz)  # no stand-in: no at-rest references
