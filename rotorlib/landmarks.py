@@ -301,8 +301,20 @@ class Landmarks:
         return next((a for a, _ in self.fn2_ranges if a > window[1]), None)
 
 
+def _line_of(regime: Regime | str | None, mode: str) -> float | None:
+    """Observed frequency of ``mode``'s line at one speed (None: no line, or a category only)."""
+    if not isinstance(regime, Regime):
+        return None
+    if regime.mode_labels is None:
+        return regime.fn1_hz if mode == "fn1" else regime.fn2_hz if mode == "fn2" else None
+    if mode not in regime.mode_labels:
+        return None
+    return regime.fn1_hz if regime.mode_labels.index(mode) == 0 else regime.fn2_hz
+
+
 def landmarks(speeds_rpm: Sequence[float] | np.ndarray, regimes: Sequence[Regime | str | None],
-              transient: Sequence[bool] | np.ndarray | None = None) -> Landmarks:
+              transient: Sequence[bool] | np.ndarray | None = None, *,
+              modes: tuple[str, str] = ("fn1", "fn2")) -> Landmarks:
     """Read the paper's landmarks off a sweep's per-speed regimes or categories (definitions: :class:`Landmarks`).
 
     Parameters
@@ -320,6 +332,10 @@ def landmarks(speeds_rpm: Sequence[float] | np.ndarray, regimes: Sequence[Regime
         away at the end of the record (e.g. ``rotorlib.growth.decay_ratio(sw) < rotorlib.growth.DECAYING``).
         A flagged speed involves neither fn1 nor fn2 (it counts as ``other``); synchronous speeds stay
         synchronous.
+    modes
+        The whirl/whip mode and the second mode: ``("fn1", "fn2")``, the paper's names; for a sweep named by
+        its modes at speed (:meth:`rotorlib.sweeps.Sweep.regimes`) their labels, e.g.
+        ``("mode 1 FW", "mode 2 FW")``. Every "fn1" and "fn2" of :class:`Landmarks` then reads as those.
 
     Returns
     -------
@@ -352,9 +368,22 @@ def landmarks(speeds_rpm: Sequence[float] | np.ndarray, regimes: Sequence[Regime
     >>> lm = landmarks([2600, 2700, 2800, 2900], ["synchronous", "fn1", "fn1+fn2", "other"])
     >>> lm.whirl_range, lm.synchronous_after_whirl, lm.first_whip_range, lm.whip_any_range, lm.whip_hz
     ((2700.0, 2800.0), [], None, (2700.0, 2800.0), None)
+
+    Named by modes at speed (a decaying transient involves no mode):
+
+    >>> lm = landmarks([2600, 2700, 2800, 2900], ["synchronous", "decaying", "mode 1 FW", "mode 1 FW+mode 2 FW"],
+    ...                modes=("mode 1 FW", "mode 2 FW"))
+    >>> lm.whirl_range, lm.fn2_ranges
+    ((2800.0, 2900.0), [(2900.0, 2900.0)])
     """
     regimes = list(regimes)
     s = _speeds(speeds_rpm, len(regimes), "landmarks")
+    if (not isinstance(modes, tuple) or len(modes) != 2 or modes[0] == modes[1]
+            or not all(m in ("fn1", "fn2") or (is_category(m) and m.startswith("mode ") and "+" not in m)
+                       for m in modes)):
+        raise InputError(f"landmarks: modes = {modes!r}: allowed: two different mode names, ('fn1', 'fn2') or "
+                         "labels such as ('mode 1 FW', 'mode 2 FW')")
+    first, second = modes
     cats = [_category(r, f"landmarks: regimes[{i}]") for i, r in enumerate(regimes)]
     if transient is None:
         dying = np.zeros(s.size, dtype=bool)
@@ -363,8 +392,8 @@ def landmarks(speeds_rpm: Sequence[float] | np.ndarray, regimes: Sequence[Regime
         if dying.shape != s.shape or dying.dtype != bool:
             raise InputError(f"landmarks: transient of shape {dying.shape} ({dying.dtype}): allowed: one bool per "
                              f"speed ({s.size}), or None")
-    fn1 = speed_ranges(s, [involving(c, "fn1") and not d for c, d in zip(cats, dying, strict=True)])
-    fn2 = speed_ranges(s, [involving(c, "fn2") and not d for c, d in zip(cats, dying, strict=True)])
+    fn1 = speed_ranges(s, [involving(c, first) and not d for c, d in zip(cats, dying, strict=True)])
+    fn2 = speed_ranges(s, [involving(c, second) and not d for c, d in zip(cats, dying, strict=True)])
     sync = speed_ranges(s, [involving(c, "synchronous") for c in cats])
     computed = s[[c is not None for c in cats]]
 
@@ -384,7 +413,7 @@ def landmarks(speeds_rpm: Sequence[float] | np.ndarray, regimes: Sequence[Regime
     if whip is not None:
         inside = [r for v, r in zip(s, regimes, strict=True) if whip[0] <= v <= whip[1]]
         whip_speeds = len(inside)
-        f = [r.fn1_hz for r in inside if isinstance(r, Regime) and r.fn1_hz is not None]
+        f = [f for f in (_line_of(r, first) for r in inside) if f is not None]
         whip_hz = float(np.median(f)) if f else None
     return Landmarks(
         whirl_range=whirl,

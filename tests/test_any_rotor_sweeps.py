@@ -27,7 +27,7 @@ import pytest
 import rotorlib.sweeps as sweeps_module
 from rotorlib import load_rotor
 from rotorlib.errors import InputError
-from rotorlib.landmarks import involving
+from rotorlib.landmarks import involving, landmarks
 from rotorlib.plots import example_sweep
 from rotorlib.regimes import DECAY_FRACTION, format_regime_table
 from rotorlib.stability import linear_stability
@@ -92,6 +92,10 @@ def test_a_gyroscopically_stiffened_whirl_is_named_by_its_forward_mode_at_speed(
     assert [r.mode_labels for r in regs] == [("mode 1 FW", None)] * 2
     # its line is the fn1 base of the names; bin 0.5 Hz (100 revolutions at 6,000 rev/min): within a tenth of it
     assert regs[1].fn1_hz == pytest.approx(1.02 * fw[1], abs=0.05)
+    # the landmarks read by that mode: an instability from the first speed to the last, at the mode's line
+    lm = landmarks(sw.speeds_rpm, regs, modes=("mode 1 FW", "mode 2 FW"))
+    assert lm.whirl_range == (4000.0, 6000.0) and lm.fn2_ranges == []
+    assert lm.whip_hz == pytest.approx(np.median(1.02 * fw), abs=0.05)
     # the paper's at-rest references (20 Hz, 45 Hz) leave the 33.0 Hz line of 4,000 rev/min between the fn1 band
     # (up to 1.5 x 20 Hz) and the fn2 band (from 0.75 x 45 Hz) and put the 40.8 Hz line of 6,000 rev/min in the fn2
     # band: "other" and "fn2", the complaint
