@@ -295,7 +295,9 @@ class Sweep:
                                  f"({references.speeds_rpm[:3].tolist()}...): allowed: ModeReferences of this "
                                  "sweep's speeds (Sweep.mode_references)")
             return references
-        checks.choice(references, REFERENCES, "Sweep.regimes", "references")
+        if not (isinstance(references, str) and references in REFERENCES):
+            raise InputError(f"Sweep.regimes: references = {references!r:.60}: allowed: one of {', '.join(REFERENCES)} "
+                             "or a ModeReferences (rotorlib.sweeps.mode_references)")
         rule = self.reference_rule() if references == "auto" else references
         if rule == "at-rest":
             if not all(np.isfinite(self.fn_ref_hz)):
