@@ -29,7 +29,7 @@ from rotorlib import load_rotor
 from rotorlib.errors import InputError
 from rotorlib.landmarks import involving, landmarks
 from rotorlib.plots import example_sweep
-from rotorlib.regimes import DECAY_FRACTION, format_regime_table
+from rotorlib.regimes import DECAY_FRACTION, ModeLine, classify, format_regime_table
 from rotorlib.stability import linear_stability
 from rotorlib.sweeps import ModeReferences, Sweep, loading_condition, mode_references, sweep
 
@@ -271,3 +271,22 @@ def test_a_sweep_of_several_films_records_every_film_by_default(monkeypatch):
     assert asked["dofs"] == sw.dofs == ("x1", "y1", "x3", "y3", "x2", "y2")
     assert sw.journal_nodes == (1, 3) and sw.reference_rule() == "modes"
     assert all(math.isnan(f) for f in sw.fn_ref_hz)  # no stand-in: no at-rest references
+
+
+def test_bad_references_are_refused_in_one_line():
+    sw = _record([3000.0], [[]])
+    refs = _tilting_disc_modes([4000.0])
+    cases = [
+        (lambda: sw.regimes(references="mode"), "references = 'mode': allowed: one of auto, modes, at-rest or a "
+                                                "ModeReferences"),
+        (lambda: sw.regimes(references=refs), r"references for 1 speeds \(\[4000.0\]...\): allowed: ModeReferences "
+                                              "of this sweep's speeds"),
+        (lambda: sw.regimes(), "records no rotor model"),  # the synthetic record names no model to linearise
+        (lambda: classify(sw.q[0, :, 0], sw.q[0, :, 1], N, 50.0, 28.6, modes=[ModeLine("mode 1 FW", 25.0, "FW")]),
+         "both modes and fn1_ref/fn2_ref given"),
+        (lambda: classify(sw.q[0, :, 0], None, N, 50.0, modes=[("mode 1 FW", 25.0)]), "allowed: ModeLine entries"),
+    ]
+    for call, text in cases:
+        with pytest.raises(InputError, match=text) as e:
+            call()
+        assert "\n" not in str(e.value)
