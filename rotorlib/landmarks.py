@@ -34,7 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import InputError
-from .regimes import CATEGORIES, Regime, RegimeRow
+from .regimes import CATEGORIES, Regime, RegimeRow, is_category
 from .signal import component_coefficients, component_sort_key, mask_runs
 
 __all__ = ["Landmarks", "features_over", "involving", "landmarks", "response_peaks", "speed_ranges",
@@ -47,19 +47,21 @@ def _category(regime: Regime | str | None, where: str) -> str | None:
     """The category of one speed: a Regime's, a category given as such (checked), None for a failed speed."""
     if regime is None or isinstance(regime, Regime):
         return None if regime is None else regime.category
-    if isinstance(regime, str) and regime in CATEGORIES:
+    if is_category(regime):
         return regime
     what = repr(regime) if isinstance(regime, str) else f"a {type(regime).__name__}"
-    raise InputError(f"{where} is {what}: allowed: a Regime, a category ({', '.join(CATEGORIES)}) or None (failed)")
+    raise InputError(f"{where} is {what}: allowed: a Regime, a category ({', '.join(CATEGORIES)}, 'decaying' or "
+                     "mode labels such as 'mode 1 FW') or None (failed)")
 
 
 def involving(regime: Regime | str | None, what: str) -> bool:
-    """Whether the motion of one speed involves ``what``: ``"fn1"``, ``"fn2"`` or ``"synchronous"``.
+    """Whether the motion of one speed involves ``what``: ``"fn1"``, ``"fn2"``, ``"synchronous"`` or a mode.
 
     ``"fn1"`` holds for the categories ``fn1`` and ``fn1+fn2``, ``"fn2"`` for ``fn2`` and ``fn1+fn2``,
-    ``"synchronous"`` for ``synchronous`` only (period-1 motion). ``regime`` is a
-    :class:`~rotorlib.regimes.Regime` (its :attr:`~rotorlib.regimes.Regime.category` is read), or a category
-    itself (one of :data:`rotorlib.regimes.CATEGORIES`); a failed speed (None) involves nothing.
+    ``"synchronous"`` for ``synchronous`` only (period-1 motion); a mode label (``"mode 1 FW"``, naming by modes)
+    for the categories that contain it. ``regime`` is a :class:`~rotorlib.regimes.Regime` (its
+    :attr:`~rotorlib.regimes.Regime.category` is read), or a category itself
+    (:func:`rotorlib.regimes.is_category`); a failed speed (None) and a ``"decaying"`` transient involve nothing.
 
     Examples
     --------
@@ -68,9 +70,12 @@ def involving(regime: Regime | str | None, what: str) -> bool:
     ('fn1+fn2', True, True, False, False)
     >>> involving("fn1+fn2", "fn2"), involving("other", "fn1"), involving("synchronous", "synchronous")
     (True, False, True)
+    >>> involving("mode 1 FW+mode 2 FW", "mode 2 FW"), involving("decaying", "mode 1 FW")
+    (True, False)
     """
-    if what not in _WHAT:
-        raise InputError(f"involving: what = {what!r}: allowed: one of {', '.join(_WHAT)}")
+    if what not in _WHAT and not (is_category(what) and what.startswith("mode ") and "+" not in what):
+        raise InputError(f"involving: what = {what!r}: allowed: one of {', '.join(_WHAT)} or a mode label such as "
+                         "'mode 1 FW'")
     cat = _category(regime, "involving: regime")
     if cat is None:
         return False
@@ -296,8 +301,20 @@ class Landmarks:
         return next((a for a, _ in self.fn2_ranges if a > window[1]), None)
 
 
+def _line_of(regime: Regime | str | None, mode: str) -> float | None:
+    """Observed frequency of ``mode``'s line at one speed (None: no line, or a category only)."""
+    if not isinstance(regime, Regime):
+        return None
+    if regime.mode_labels is None:
+        return regime.fn1_hz if mode == "fn1" else regime.fn2_hz if mode == "fn2" else None
+    if mode not in regime.mode_labels:
+        return None
+    return regime.fn1_hz if regime.mode_labels.index(mode) == 0 else regime.fn2_hz
+
+
 def landmarks(speeds_rpm: Sequence[float] | np.ndarray, regimes: Sequence[Regime | str | None],
-              transient: Sequence[bool] | np.ndarray | None = None) -> Landmarks:
+              transient: Sequence[bool] | np.ndarray | None = None, *,
+              modes: tuple[str, str] = ("fn1", "fn2")) -> Landmarks:
     """Read the paper's landmarks off a sweep's per-speed regimes or categories (definitions: :class:`Landmarks`).
 
     Parameters
@@ -315,6 +332,10 @@ def landmarks(speeds_rpm: Sequence[float] | np.ndarray, regimes: Sequence[Regime
         away at the end of the record (e.g. ``rotorlib.growth.decay_ratio(sw) < rotorlib.growth.DECAYING``).
         A flagged speed involves neither fn1 nor fn2 (it counts as ``other``); synchronous speeds stay
         synchronous.
+    modes
+        The whirl/whip mode and the second mode: ``("fn1", "fn2")``, the paper's names; for a sweep named by
+        its modes at speed (:meth:`rotorlib.sweeps.Sweep.regimes`) their labels, e.g.
+        ``("mode 1 FW", "mode 2 FW")``. Every "fn1" and "fn2" of :class:`Landmarks` then reads as those.
 
     Returns
     -------
@@ -347,9 +368,22 @@ def landmarks(speeds_rpm: Sequence[float] | np.ndarray, regimes: Sequence[Regime
     >>> lm = landmarks([2600, 2700, 2800, 2900], ["synchronous", "fn1", "fn1+fn2", "other"])
     >>> lm.whirl_range, lm.synchronous_after_whirl, lm.first_whip_range, lm.whip_any_range, lm.whip_hz
     ((2700.0, 2800.0), [], None, (2700.0, 2800.0), None)
+
+    Named by modes at speed (a decaying transient involves no mode):
+
+    >>> lm = landmarks([2600, 2700, 2800, 2900], ["synchronous", "decaying", "mode 1 FW", "mode 1 FW+mode 2 FW"],
+    ...                modes=("mode 1 FW", "mode 2 FW"))
+    >>> lm.whirl_range, lm.fn2_ranges
+    ((2800.0, 2900.0), [(2900.0, 2900.0)])
     """
     regimes = list(regimes)
     s = _speeds(speeds_rpm, len(regimes), "landmarks")
+    if (not isinstance(modes, tuple) or len(modes) != 2 or modes[0] == modes[1]
+            or not all(m in ("fn1", "fn2") or (is_category(m) and m.startswith("mode ") and "+" not in m)
+                       for m in modes)):
+        raise InputError(f"landmarks: modes = {modes!r}: allowed: two different mode names, ('fn1', 'fn2') or "
+                         "labels such as ('mode 1 FW', 'mode 2 FW')")
+    first, second = modes
     cats = [_category(r, f"landmarks: regimes[{i}]") for i, r in enumerate(regimes)]
     if transient is None:
         dying = np.zeros(s.size, dtype=bool)
@@ -358,8 +392,8 @@ def landmarks(speeds_rpm: Sequence[float] | np.ndarray, regimes: Sequence[Regime
         if dying.shape != s.shape or dying.dtype != bool:
             raise InputError(f"landmarks: transient of shape {dying.shape} ({dying.dtype}): allowed: one bool per "
                              f"speed ({s.size}), or None")
-    fn1 = speed_ranges(s, [involving(c, "fn1") and not d for c, d in zip(cats, dying, strict=True)])
-    fn2 = speed_ranges(s, [involving(c, "fn2") and not d for c, d in zip(cats, dying, strict=True)])
+    fn1 = speed_ranges(s, [involving(c, first) and not d for c, d in zip(cats, dying, strict=True)])
+    fn2 = speed_ranges(s, [involving(c, second) and not d for c, d in zip(cats, dying, strict=True)])
     sync = speed_ranges(s, [involving(c, "synchronous") for c in cats])
     computed = s[[c is not None for c in cats]]
 
@@ -379,7 +413,7 @@ def landmarks(speeds_rpm: Sequence[float] | np.ndarray, regimes: Sequence[Regime
     if whip is not None:
         inside = [r for v, r in zip(s, regimes, strict=True) if whip[0] <= v <= whip[1]]
         whip_speeds = len(inside)
-        f = [r.fn1_hz for r in inside if isinstance(r, Regime) and r.fn1_hz is not None]
+        f = [f for f in (_line_of(r, first) for r in inside) if f is not None]
         whip_hz = float(np.median(f)) if f else None
     return Landmarks(
         whirl_range=whirl,
