@@ -141,7 +141,9 @@ class LinearBearing:
                 name = self.label or f"the bearing at node {self.node}"
                 raise InputError(f"{name}: speed {speed_rpm!r} rev/min: allowed: {lo:g}..{hi:g} rev/min, the range "
                                  "of its coefficient table (speeds_rpm); it is not extrapolated")
-            v = [float(np.interp(speed_rpm, self.speeds_rpm, getattr(self, k))) for k in COEFFICIENTS]
+            # a coefficient may stay one number beside the tables (a file's loader makes it a table; a script may not)
+            v = [float(np.interp(speed_rpm, self.speeds_rpm, x)) if isinstance(x, tuple) else float(x)
+                 for x in (getattr(self, k) for k in COEFFICIENTS)]
         return np.array(v[:4]).reshape(2, 2), np.array(v[4:]).reshape(2, 2)
 
 
@@ -259,9 +261,13 @@ class Rotor:
 
         Examples
         --------
-        >>> load_rotor("data/rig.toml").journal_index("journal")
-        0
+        >>> jeffcott = load_rotor("data/jeffcott_two_journals.toml")
+        >>> jeffcott.journal_index("B"), jeffcott.journal_index("node1"), jeffcott.journal_index(1)
+        (1, 0, 1)
         """
+        if not self.journals:
+            raise InputError(f"{self.name}: journal {which!r}: this rotor has no oil-film bearing: allowed: a rotor "
+                             "with one ([[bearings]] with model = 'short', or [journal])")
         names = [j.label for j in self.journals]
         if isinstance(which, numbers.Integral) and not isinstance(which, bool) and 0 <= which < len(self.journals):
             return int(which)
@@ -287,7 +293,8 @@ class Rotor:
         0.00025
         """
         if not self.journals:
-            raise RotorFileError(f"{self.name}: no oil-film bearing ([[journals]] or [journal]) to change")
+            raise RotorFileError(f"{self.name}: with_journal: this rotor has no oil-film bearing to change: allowed: "
+                                 "a rotor with one ([[bearings]] with model = 'short', or [journal])")
         # A variant gets the checks a file gets: a zero clearance or a NaN viscosity would
         # otherwise reach the oil-film force. Node and spring stay (they need rotor_from_dict).
         ck = _Checker(f"{self.name}: with_journal")
@@ -300,9 +307,14 @@ class Rotor:
         for i in targets:
             values = {k: getattr(journals[i], k) for k in film}
             values |= {k: _plain(v) for k, v in changes.items()}
-            t = ck.table("journal", {"node": journals[i].node, **values}, "journal")
-            _check_clearance(ck, t, "journal")
+            # one film: "journal", as in a file's [journal]; of several, each named as journal_index takes it
+            key = "journal" if len(journals) == 1 else f"journal[{journals[i].label or f'node{journals[i].node}'!r}]"
+            t = ck.table("journal", {"node": journals[i].node, **values}, key)
+            _check_clearance(ck, t, key)
             journals[i] = dataclasses.replace(journals[i], **{k: t[k] for k in changes})
+            if {"length", "diameter"} & changes.keys():  # L/D changed: the film's validity range, as for a file
+                for note in film_model(journals[i].model).validity(journals[i]):
+                    warnings.warn(f"{ck.where}: {key} ({journals[i].name}): {note}", ValidityWarning, stacklevel=2)
         return self.replace(journals=tuple(journals))
 
     def with_unbalance(self, me: float | tuple[float, ...], phase_deg: float | tuple[float, ...]) -> Rotor:
@@ -584,8 +596,12 @@ _PLAUSIBLE: dict[str, tuple[float, float, str]] = {
 }
 
 
-def _implausible(rotor: Rotor, where: str) -> list[str]:
-    """One note per value outside :data:`_PLAUSIBLE` (or out of proportion with the shaft), naming it and why."""
+def _implausible(rotor: Rotor, where: str, bearing_keys: list[str], journal_keys: list[str]) -> list[str]:
+    """One note per value outside :data:`_PLAUSIBLE` (or out of proportion with the shaft), naming it and why.
+
+    ``bearing_keys`` and ``journal_keys`` are the file's keys of :attr:`Rotor.bearings` and :attr:`Rotor.journals`
+    (``bearings[2]``, ``journal``), so that a note names the key as written.
+    """
     notes: list[str] = []
 
     def check(key: str, value: float, rule: str, ratio: float | None = None) -> None:
@@ -604,16 +620,21 @@ def _implausible(rotor: Rotor, where: str) -> list[str]:
             check(f"sections[{i}].density", s.density, "density")
         check(f"sections[{i}].elements", s.elements, "elements")
     check("rotor.gravity", rotor.gravity, "gravity")
-    for b in rotor.bearings:
-        name = b.label or f"bearing at node {b.node}"
+    linear = list(zip(rotor.bearings, bearing_keys, strict=True))
+    linear += [(j.spring, f"{key}.spring") for j, key in zip(rotor.journals, journal_keys, strict=True) if j.spring]
+    for b, key in linear:
         for k in COEFFICIENTS:
-            for v in np.atleast_1d(getattr(b, k)):
-                check(f"{name}: {k}", abs(float(v)), k[0])
-    for j in rotor.journals:
-        check(f"{j.name}: diameter", j.diameter, "diameter")
-        check(f"{j.name}: viscosity", j.viscosity, "viscosity")
-        check(f"{j.name}: clearance", j.clearance, "clearance/radius", 2 * j.clearance / j.diameter)
-        check(f"{j.name}: length", j.length, "length/diameter", j.length / j.diameter)
+            values = getattr(b, k)
+            if isinstance(values, tuple):  # a table: name the entry
+                for i, v in enumerate(values):
+                    check(f"{key}.{k}[{i}]", abs(v), k[0])
+            else:
+                check(f"{key}.{k}", abs(values), k[0])
+    for j, key in zip(rotor.journals, journal_keys, strict=True):
+        check(f"{key}.diameter", j.diameter, "diameter")
+        check(f"{key}.viscosity", j.viscosity, "viscosity")
+        check(f"{key}.clearance", j.clearance, "clearance/radius", 2 * j.clearance / j.diameter)
+        check(f"{key}.length", j.length, "length/diameter", j.length / j.diameter)
     # masses and inertias against the shaft: a point 300 times the whole shaft's mass (the rig's discs are 1.4
     # times it, Case 2's 4.5) or with a radius of gyration sqrt(J / m) longer than the shaft is kg for g, or
     # kg mm^2 for kg m^2
@@ -776,13 +797,7 @@ def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, lis
                 lmm=t.get("lmm", True),
             )
         )
-    # Stations given by axial position split the section they fall in, so the mesh and the lumped points follow
-    # them; node numbers given in the file are those of the sections as written.
-    entries = [(table, i, e) for table in ("points", "bearings", "unbalance", "loads")
-               for i, e in enumerate(data.get(table, []), 1)]
-    if "journal" in data:
-        entries.append(("journal", 0, data["journal"]))
-    sections, renumber = _split_at_stations(ck, sections, entries)
+    # lmm = false only at the ends, checked on the sections as written (the keys name those)
     lmm_flags = [s.lmm for s in sections]
     if not any(lmm_flags):
         raise ck.fail("sections[*].lmm", False, "at least one section with lmm = true")
@@ -790,10 +805,22 @@ def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, lis
     for i in range(first, last + 1):
         if not lmm_flags[i]:
             raise ck.fail(f"sections[{i + 1}].lmm", False, "false only for end stubs (sections outside the others)")
+    written_lmm = f"{first + 1}..{last + 2}"
+    # Stations given by axial position split the section they fall in, so the mesh and the lumped points follow
+    # them; node numbers given in the file are those of the sections as written.
+    entries = [(table, i, e) for table in ("points", "bearings", "unbalance", "loads")
+               for i, e in enumerate(data.get(table, []), 1)]
+    if "journal" in data:
+        entries.append(("journal", 0, data["journal"]))
+    n_written = len(sections)
+    sections, renumber = _split_at_stations(ck, sections, entries)
+    lmm_flags = [s.lmm for s in sections]
+    first, last = lmm_flags.index(True), len(lmm_flags) - 1 - lmm_flags[::-1].index(True)
     lmm_nodes = set(range(first + 1, last + 3))
     node_z = [0.0]
     for sec in sections:
         node_z.append(node_z[-1] + sec.length)
+    lmm_range = f"z = {node_z[first]:g}..{node_z[last + 1]:g} m"
 
     def station(key: str, t: dict[str, Any]) -> int:
         """The node of an entry given by ``node`` (as written) or ``z`` (m), checked to lie on the LMM."""
@@ -802,18 +829,23 @@ def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, lis
                           "exactly one of node (a node number) or z (axial position, m) per entry")
         node = renumber(t["node"], f"{key}.node") if "node" in t else _node_at(t["z"], node_z)
         if node not in lmm_nodes:
-            what = f"{key}.node" if "node" in t else f"{key}.z"
-            raise ck.fail(what, t.get("node", t.get("z")),
-                          f"a station of the lumped-mass model, z = {node_z[min(lmm_nodes) - 1]:g}.."
-                          f"{node_z[max(lmm_nodes) - 1]:g} m (this one lies on an FEM-only end stub)")
+            if "node" in t:
+                raise ck.fail(f"{key}.node", t["node"], f"a node of the lumped-mass model {written_lmm} ({lmm_range}"
+                                                        "; this one lies on an FEM-only end stub)")
+            raise ck.fail(f"{key}.z", t["z"], f"a station of the lumped-mass model, {lmm_range} (this one lies on "
+                                              "an FEM-only end stub)")
         return node
 
-    def once(seen: dict[int, str], key: str, node: int, what: str) -> None:
-        # two entries at one node would be summed silently by the matrix assembly
+    def once(seen: dict[int, str], key: str, t: dict[str, Any], node: int, what: str, hint: str) -> None:
+        """Refuse a second entry of one kind at a station: the matrix assembly would sum the two silently."""
+        given = "node" if "node" in t else "z"
         if node in seen:
-            raise ck.fail(key, node, f"one entry per station ({seen[node]} is at node {node}, z = "
-                                     f"{node_z[node - 1]:g} m, already): {what}")
-        seen[node] = key.rsplit(".", 1)[0]
+            # node numbers after a split are not those of the file: say where by z only then
+            at = f"z = {node_z[node - 1]:g} m" if len(sections) != n_written else \
+                f"node {node}, z = {node_z[node - 1]:g} m"
+            raise ck.fail(f"{key}.{given}", t[given], f"one {what} per station ({seen[node]} is at {at} already; "
+                                                       f"{hint})")
+        seen[node] = key
 
     points = []
     point_at: dict[int, str] = {}
@@ -821,7 +853,7 @@ def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, lis
         key = f"points[{i}]"
         t = ck.table("points", p, key)
         node = station(key, t)
-        once(point_at, f"{key}.node", node, "give the mass and inertias of everything at a station in one entry")
+        once(point_at, key, t, node, "point", "give the mass and inertias of everything at a station in one entry")
         given = {k for k in ("mass", "Jd", "Jp") if k in t}
         geom = {k for k in ("outer_diameter", "inner_diameter", "width", "density") if k in t}
         if given and geom:
@@ -846,6 +878,9 @@ def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, lis
     bearings: list[LinearBearing] = []
     journals: list[JournalBearing] = []
     bearing_at: dict[int, str] = {}
+    bearing_keys: list[str] = []  # the file's key of each linear bearing and film, for the notes below
+    journal_keys: list[str] = []
+    film_labels: dict[str, str] = {}
     films = [("bearings", i, b) for i, b in enumerate(data.get("bearings", []), 1)]
     if "journal" in data:
         films.append(("journal", 0, data["journal"]))
@@ -859,28 +894,44 @@ def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, lis
             raise ck.fail(f"{key}.model", kind, f"one of {', '.join(repr(k) for k in allowed_models)} ("
                           + ("'linear': a spring-damper; " if table == "bearings" else "")
                           + "; ".join(f"{k!r}: {v}" for k, v in FILM_MODELS.items()) + ")")
+        # a key of the other kind of bearing: most likely a forgotten (or wrong) model
+        other = _FILM.keys() - _LINEAR.keys() if kind == "linear" else _LINEAR.keys() - _FILM.keys()
+        for k in b:
+            if k in other:
+                hint = ("an oil film's key: give model = 'short' for a film" if kind == "linear" else
+                        "a linear bearing's key: give model = 'linear' for one, or put a film's linear stand-in in "
+                        "its spring table")
+                keys = ", ".join(_LINEAR if kind == "linear" else _FILM)
+                raise ck.fail(f"{key}.{k}", b[k], f"one of the keys {keys} for model = {kind!r} ({k} is {hint})")
         if kind == "linear":
             t = ck.table("bearings", b, key)
             node = station(key, t)
-            once(bearing_at, f"{key}.{'node' if 'node' in t else 'z'}", node,
-                 "add the stiffnesses and dampings of springs in parallel into one")
+            once(bearing_at, key, t, node, "bearing (linear or oil film)", "add the stiffnesses and dampings of "
+                 "springs in parallel into one")
             bearings.append(_linear_bearing(ck, t, key, node))
+            bearing_keys.append(key)
             continue
         t = ck.table("film", b, key)
         node = station(key, t)
-        once(bearing_at, f"{key}.{'node' if 'node' in t else 'z'}", node,
-             "one bearing per station (put a film's linear stand-in in its spring table)")
+        once(bearing_at, key, t, node, "bearing (linear or oil film)", "a film's linear stand-in goes in its "
+             "spring table")
         _check_clearance(ck, t, key)
         spring = None
         if "spring" in t:
             st = ck.table("spring", t["spring"], f"{key}.spring")
             spring = _linear_bearing(ck, st, f"{key}.spring", node)
+        label = t.get("label", "")
+        # a film is named by its label or as "node<k>" (Rotor.journal_index): a label must name one film only
+        if re.fullmatch(r"node\d+", label):
+            raise ck.fail(f"{key}.label", label, "a label not of the form node<k> (that names a film by its node)")
+        if label and label in film_labels:
+            raise ck.fail(f"{key}.label", label, f"a different label for each oil-film bearing (they name them; "
+                                                 f"{film_labels[label]} has this one)")
+        if label:
+            film_labels[label] = key
         journals.append(JournalBearing(node, t["diameter"], t["length"], t["clearance"], t["viscosity"], spring,
-                                       kind, t.get("label", "")))
-    labels = [j.label for j in journals if j.label]
-    if len(set(labels)) != len(labels):
-        dup = next(x for x in labels if labels.count(x) > 1)
-        raise ck.fail("bearings[*].label", dup, "a different label for each oil-film bearing (they name them)")
+                                       kind, label))
+        journal_keys.append(key)
 
     unbalances = []
     unbalance_at: dict[int, str] = {}
@@ -888,7 +939,7 @@ def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, lis
         key = f"unbalance[{i}]"
         t = ck.table("unbalance", u, key)
         node = station(key, t)
-        once(unbalance_at, f"{key}.node", node, "add the unbalances at a station as vectors into one")
+        once(unbalance_at, key, t, node, "unbalance", "add the unbalances at a station as vectors into one")
         unbalances.append(Unbalance(node, t["me"], t.get("phase_deg", 0.0)))
 
     loads = []
@@ -897,7 +948,9 @@ def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, lis
         key = f"loads[{i}]"
         t = ck.table("loads", ld, key)
         node = station(key, t)
-        once(load_at, f"{key}.node", node, "add the loads at a station into one")
+        if "fx" not in t and "fy" not in t:
+            raise ck.fail(f"{key}.fy", _MISSING, "a force in N (give fx, fy or both; a load of neither is none)")
+        once(load_at, key, t, node, "load", "add the loads at a station into one")
         loads.append(StaticLoad(node, t.get("fx", 0.0), t.get("fy", 0.0), t.get("label", "")))
 
     damping = None
@@ -930,9 +983,9 @@ def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, lis
         gravity=head.get("gravity", 9.81),
         source=source,
     )
-    notes = [(n, PlausibilityWarning) for n in _implausible(rotor, where)]
-    notes += [(f"{where}: {j.name}: {n}", ValidityWarning) for j in rotor.journals
-              for n in film_model(j.model).validity(j)]
+    notes = [(n, PlausibilityWarning) for n in _implausible(rotor, where, bearing_keys, journal_keys)]
+    notes += [(f"{where}: {key} ({j.name}, model = {j.model!r}): {n}", ValidityWarning)
+              for j, key in zip(rotor.journals, journal_keys, strict=True) for n in film_model(j.model).validity(j)]
     return rotor, notes
 
 
@@ -972,9 +1025,9 @@ def _split_at_stations(ck: _Checker, sections: list[Section], entries: list[tupl
     for k, sec in enumerate(sections):
         inner = sorted(z for z in cuts if ends[k] < z < ends[k + 1])
         bounds = [ends[k], *inner, ends[k + 1]]
-        for a, b in itertools.pairwise(bounds):
-            share = max(1, round(sec.elements * (b - a) / sec.length)) if inner else sec.elements
-            out.append(dataclasses.replace(sec, length=b - a, elements=share))
+        pieces = list(itertools.pairwise(bounds))
+        shares = _share_elements(sec.elements, [(b - a) / sec.length for a, b in pieces])
+        out += [dataclasses.replace(sec, length=b - a, elements=n) for (a, b), n in zip(pieces, shares, strict=True)]
         new_of_old.append(len(out) + 1)
 
     def renumber(node: int, key: str) -> int:
@@ -983,6 +1036,28 @@ def _split_at_stations(ck: _Checker, sections: list[Section], entries: list[tupl
         return new_of_old[node - 1]
 
     return out, renumber
+
+
+def _share_elements(elements: int, fractions: list[float]) -> list[int]:
+    """Split a section's FEM elements among its pieces in proportion to their lengths, at least one each.
+
+    The shares add up to ``elements`` (largest remainders get the rounding), so a section's element count keeps its
+    meaning after a split; only a section cut into more pieces than it has elements gets more (one per piece).
+
+    Examples
+    --------
+    >>> _share_elements(12, [0.25, 0.5, 0.25]), _share_elements(10, [0.5, 0.5]), _share_elements(1, [0.3, 0.7])
+    ([3, 6, 3], [5, 5], [1, 1])
+    """
+    ideal = [elements * f for f in fractions]
+    shares = [max(1, math.floor(x)) for x in ideal]
+    while sum(shares) < elements:
+        i = max(range(len(shares)), key=lambda i: ideal[i] - shares[i])
+        shares[i] += 1
+    while sum(shares) > elements and max(shares) > 1:
+        i = min((i for i in range(len(shares)) if shares[i] > 1), key=lambda i: ideal[i] - shares[i])
+        shares[i] -= 1
+    return shares
 
 
 def _node_at(z: float, node_z: list[float]) -> int:
@@ -997,17 +1072,19 @@ def _linear_bearing(ck: _Checker, t: dict[str, Any], key: str, node: int) -> Lin
     speeds: tuple[float, ...] = ()
     if "speeds_rpm" in t:
         raw = t["speeds_rpm"]
-        if not raw or not all(isinstance(v, _REAL) and not isinstance(v, bool) and math.isfinite(v) and v > 0
-                              for v in raw):
-            raise ck.fail(f"{key}.speeds_rpm", raw, "a non-empty list of speeds > 0 (rev/min)")
+        if len(raw) < 2 or not all(isinstance(v, _REAL) and not isinstance(v, bool) and math.isfinite(v) and v >= 0
+                                   for v in raw):
+            raise ck.fail(f"{key}.speeds_rpm", raw, "a list of two or more speeds >= 0 (rev/min), strictly "
+                                                    "increasing (coefficients that do not vary are single numbers)")
         speeds = tuple(float(v) for v in raw)
-        if any(b <= a for a, b in itertools.pairwise(speeds)):
-            raise ck.fail(f"{key}.speeds_rpm", raw, "strictly increasing speeds (rev/min), one per column of the "
-                                                    "coefficient table")
+        bad = next(((a, b) for a, b in itertools.pairwise(speeds) if b <= a), None)
+        if bad:
+            raise ck.fail(f"{key}.speeds_rpm", raw, f"strictly increasing speeds (rev/min), one per entry of each "
+                                                    f"coefficient's list ({bad[1]:g} follows {bad[0]:g})")
         for k, v in coef.items():
             if isinstance(v, tuple) and len(v) != len(speeds):
-                raise ck.fail(f"{key}.{k}", list(v), f"one value per speed of speeds_rpm ({len(speeds)}), or one "
-                                                     "number for all")
+                raise ck.fail(f"{key}.{k}", list(v), f"one value per speed of speeds_rpm ({len(speeds)} values, "
+                                                     f"not {len(v)}), or one number for all speeds")
         # a constant given beside a table holds at every speed
         coef = {k: v if isinstance(v, tuple) else (v,) * len(speeds) for k, v in coef.items()}
     else:

@@ -22,7 +22,9 @@ import rotorlib as rl
 from rotorlib import RotorFileError, load_rotor, rotor_from_dict
 from rotorlib.paths import DATA
 
-SHIPPED = ["rig.toml", "case1_friswell.toml", "case2_muszynska.toml"]
+SHIPPED = ["rig.toml", "case1_friswell.toml", "case2_muszynska.toml", "jeffcott_two_journals.toml", "compressor.toml"]
+# shipped files whose short-bearing film is used beyond L/D = 0.5, with the ValidityWarning they load with
+VALIDITY = {"case2_muszynska.toml": "L/D = 0.712 is above 0.5"}
 
 
 def parsed(name: str = "rig.toml") -> dict[str, Any]:
@@ -83,6 +85,7 @@ def refusal(path: Path) -> str:
 # The writer round-trips, so the broken files below differ from the rig only where they say
 # -------------------------------------------------------------------------------------------------
 
+@pytest.mark.filterwarnings("ignore::rotorlib.errors.ValidityWarning")  # case 2's, asserted in its own test
 @pytest.mark.parametrize("name", SHIPPED)
 def test_round_trip_through_toml_text(tmp_path, name):
     original = load_rotor(DATA / name)
@@ -127,9 +130,9 @@ BROKEN = [
     ("unknown key in a table", _set("sections", 1, "lenght", 0.18), "sections[2].lenght", "0.18",
      "one of the keys length, outer_diameter"),
     ("unknown key in [journal]", _set("journal", "clearence", 3e-4), "journal.clearence", "0.0003",
-     "one of the keys node, diameter, length, clearance"),
-    ("unknown key in a nested table", _set("journal", "spring", "kxy", 1e6), "journal.spring.kxy",
-     "1000000.0", "one of the keys kxx, kyy, cxx, cyy"),
+     "one of the keys node, z, model, label, diameter, length, clearance, viscosity, spring, source"),
+    ("unknown key in a nested table", _set("journal", "spring", "kzz", 1e6), "journal.spring.kzz",
+     "1000000.0", "one of the keys kxx, kyy, kxy, kyx, cxx, cyy, cxy, cyx, speeds_rpm"),
     ("missing [rotor]", _del("rotor"), "rotor", "(missing)", "[rotor] is required"),
     ("missing name", _del("rotor", "name"), "rotor.name", "(missing)", "this key is required"),
     ("missing section E", _del("sections", 2, "E"), "sections[3].E", "(missing)",
@@ -176,7 +179,7 @@ BROKEN = [
     ("bearing on node 0", _set("bearings", 0, "node", 0), "bearings[1].node", "0",
      "an integer >= 1"),
     ("bearing on the FEM-only stub", _set("bearings", 0, "node", 6), "bearings[1].node", "6",
-     "a node of the lumped-mass model 1..5"),
+     "a node of the lumped-mass model 1..5 (z = 0..0.63934 m; this one lies on an FEM-only end stub)"),
     ("unbalance on a node that does not exist", _set("unbalance", 1, "node", 7),
      "unbalance[2].node", "7", "an existing node 1..6"),
     ("journal on a node that does not exist", _set("journal", "node", 12), "journal.node", "12",
@@ -217,7 +220,7 @@ BROKEN = [
      "required with Jd, Jp"),
     ("journal on a node with a linear bearing",
      _append("bearings", {"node": 5, "kxx": 2e8, "kyy": 2e8}), "journal.node", "5",
-     "a node without a linear bearing"),
+     "one bearing (linear or oil film) per station (bearings[2] is at node 5, z = 0.63934 m already"),
     ("unknown shaft-mass rule", _set("lmm", "shaft_mass", "distributed"), "lmm.shaft_mass",
      "'distributed'", '"massless" or "lumped"'),
     ("lmm = false between lumped sections", _set("sections", 2, "lmm", False), "sections[3].lmm",
@@ -298,15 +301,18 @@ def test_unreadable_file(tmp_path, kind):
 # The shipped files
 # -------------------------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("name, n_nodes, journal_node, n_points, n_bearings", [
-    ("rig.toml", 6, 5, 5, 1),
-    ("case1_friswell.toml", 7, None, 2, 2),
-    ("case2_muszynska.toml", 4, 4, 4, 1),
+@pytest.mark.filterwarnings("ignore::rotorlib.errors.ValidityWarning")  # case 2's, asserted in its own test
+@pytest.mark.parametrize("name, n_nodes, journal_nodes, n_points, n_bearings", [
+    ("rig.toml", 6, (5,), 5, 1),
+    ("case1_friswell.toml", 7, (), 2, 2),
+    ("case2_muszynska.toml", 4, (4,), 4, 1),
+    ("jeffcott_two_journals.toml", 3, (1, 3), 3, 0),
+    ("compressor.toml", 11, (3, 10), 3, 0),  # six sections, split at the bearings and impellers (by z)
 ])
-def test_shipped_files_load(name, n_nodes, journal_node, n_points, n_bearings):
+def test_shipped_files_load(name, n_nodes, journal_nodes, n_points, n_bearings):
     rotor = load_rotor(f"data/{name}")  # relative to the repository root, whatever the cwd
     assert rotor.n_nodes == n_nodes
-    assert (rotor.journal.node if rotor.journal else None) == journal_node
+    assert tuple(j.node for j in rotor.journals) == journal_nodes
     assert (len(rotor.points), len(rotor.bearings)) == (n_points, n_bearings)
     assert rotor.source.endswith(name)
     assert math.isclose(rotor.node_z[-1], sum(s.length for s in rotor.sections), rel_tol=1e-15)
@@ -387,8 +393,8 @@ def _candidates(v):
         return [not v]
     if isinstance(v, int):
         return [v + 1, v - 1, v + 2]
-    if isinstance(v, float):
-        return [v * 1.01 if v else 1e-3]
+    if isinstance(v, float):  # a position at the right end (z) has no valid value above it
+        return [v * 1.01, v * 0.99] if v else [1e-3]
     return {"massless": ["lumped"], "lumped": ["massless"]}.get(v, [])
 
 
@@ -407,10 +413,16 @@ def _swapped_node(data, path, new):
     return d
 
 
+# leaves with no other valid value yet: "short" is the only film model (a second makes the model a leaf to vary)
+UNVARIED = {"model"}
+
+
 def _variants(name):
     """One rotor per physical leaf of the file, with that leaf changed to a value that is valid."""
     data = parsed(name)
     for path, v in _leaves(data):
+        if path[-1] in UNVARIED:
+            continue
         tries = []
         for new in _candidates(v):
             d = copy.deepcopy(data)
@@ -428,6 +440,8 @@ def _variants(name):
             raise AssertionError(f"no valid change of {path} = {v!r}")
 
 
+# the walk makes implausible values on purpose (a density of 0.001, L/D = 0.505): their warnings are due
+@pytest.mark.filterwarnings("ignore::rotorlib.errors.RotorlibWarning")
 @pytest.mark.parametrize("name", SHIPPED)
 def test_fingerprint_changes_with_every_physical_value(name):
     base = load_rotor(DATA / name).fingerprint()
@@ -448,6 +462,7 @@ def test_fingerprint_changes_with_gravity_and_defaults_are_explicit():
     assert rotor_from_dict(data).fingerprint() != base
 
 
+@pytest.mark.filterwarnings("ignore::rotorlib.errors.ValidityWarning")  # case 2's, asserted in its own test
 @pytest.mark.parametrize("name", SHIPPED)
 def test_fingerprint_ignores_provenance_text(tmp_path, name):
     original = load_rotor(DATA / name)
@@ -524,7 +539,7 @@ def test_with_journal_changes_only_what_it_is_given():
     assert tight.journal.clearance == 0.25e-3 and rig.journal.clearance == 0.3e-3
     for k in ("node", "diameter", "length", "viscosity", "spring"):
         assert getattr(tight.journal, k) == getattr(rig.journal, k), k
-    assert tight.replace(journal=rig.journal) == rig
+    assert tight.replace(journals=rig.journals) == rig
     assert tight.fingerprint() != rig.fingerprint()
     assert rig.with_journal(clearance=rig.journal.clearance).fingerprint() == rig.fingerprint()
     both = rig.with_journal(viscosity=np.float64(0.05), length=0.012)
@@ -552,8 +567,10 @@ def test_with_journal_refuses_bad_values(changes, text):
 
 def test_with_journal_needs_a_journal():
     case1 = load_rotor("data/case1_friswell.toml")
-    with pytest.raises(RotorFileError, match=r"\[journal\] is absent"):
+    with pytest.raises(RotorFileError) as err:
         case1.with_journal(clearance=1e-4)
+    assert str(err.value) == (f"{case1.name}: with_journal: this rotor has no oil-film bearing to change: allowed: "
+                              "a rotor with one ([[bearings]] with model = 'short', or [journal])")
 
 
 # -------------------------------------------------------------------------------------------------
@@ -569,9 +586,11 @@ def test_two_entries_at_one_node_are_refused(tmp_path, table, index, key):
     data = parsed()
     data[table].append(dict(data[table][index]))
     node = data[table][index]["node"]
+    z = load_rotor("data/rig.toml").node_z[node - 1]
+    noun = {"points": "point", "bearings": "bearing (linear or oil film)", "unbalance": "unbalance"}[table]
     msg = refusal(write(tmp_path, data))
-    assert f": {key} = {node}: allowed: one [[{table}]] entry per node ({table}[{index + 1}] is at node {node} " \
-           "already)" in msg, msg
+    assert f": {key} = {node}: allowed: one {noun} per station ({table}[{index + 1}] is at node {node}, " \
+           f"z = {z:g} m already; " in msg, msg
 
 
 def test_a_clearance_of_the_journal_radius_or_more_is_refused(tmp_path):
@@ -608,12 +627,21 @@ def test_a_toml_error_shows_the_line(tmp_path):
 
 @pytest.mark.parametrize("name", sorted(p.name for p in DATA.glob("*.toml")))
 def test_shipped_files_load_without_any_warning(name):
+    """No shipped file has a unit slip; a film beyond its model's range warns, and only where listed."""
     import warnings
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")  # any warning fails the load
+    from rotorlib.errors import ValidityWarning
+
+    with warnings.catch_warnings(record=True) as record:
+        warnings.simplefilter("always")
         load_rotor(DATA / name)
-    assert len(SHIPPED) == len(list(DATA.glob("*.toml")))  # and this list is the shipped list
+    msgs = [f"{w.category.__name__}: {w.message}" for w in record]
+    if name in VALIDITY:  # one warning, a ValidityWarning that states the expected error
+        assert len(record) == 1 and record[0].category is ValidityWarning, msgs
+        assert VALIDITY[name] in msgs[0] and "2-80 % off" in msgs[0] and "3-13 % too high" in msgs[0], msgs
+    else:
+        assert msgs == []
+    assert sorted(SHIPPED) == sorted(p.name for p in DATA.glob("*.toml"))  # and this list is the shipped list
 
 
 # (table, index, key, slipped value, the key the warning names): each a unit slip a user may make
