@@ -881,6 +881,7 @@ def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, lis
     bearing_keys: list[str] = []  # the file's key of each linear bearing and film, for the notes below
     journal_keys: list[str] = []
     film_labels: dict[str, str] = {}
+    film_at: dict[int, bool] = {}
     films = [("bearings", i, b) for i, b in enumerate(data.get("bearings", []), 1)]
     if "journal" in data:
         films.append(("journal", 0, data["journal"]))
@@ -906,15 +907,14 @@ def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, lis
         if kind == "linear":
             t = ck.table("bearings", b, key)
             node = station(key, t)
-            once(bearing_at, key, t, node, "bearing (linear or oil film)", "add the stiffnesses and dampings of "
-                 "springs in parallel into one")
+            once(bearing_at, key, t, node, "bearing (linear or oil film)", _ONE_BEARING[film_at.get(node, False)])
             bearings.append(_linear_bearing(ck, t, key, node))
             bearing_keys.append(key)
             continue
         t = ck.table("film", b, key)
         node = station(key, t)
-        once(bearing_at, key, t, node, "bearing (linear or oil film)", "a film's linear stand-in goes in its "
-             "spring table")
+        once(bearing_at, key, t, node, "bearing (linear or oil film)", _ONE_BEARING[True])
+        film_at[node] = True
         _check_clearance(ck, t, key)
         spring = None
         if "spring" in t:
@@ -1014,7 +1014,7 @@ def _split_at_stations(ck: _Checker, sections: list[Section], entries: list[tupl
         key = f"{table}[{i}].z" if table != "journal" else "journal.z"
         z = e["z"]
         if not isinstance(z, _REAL) or isinstance(z, bool) or not math.isfinite(z):
-            raise ck.fail(key, z, f"an axial position (m) on the shaft, 0..{total:g}")
+            raise ck.fail(key, z, f"an axial position on the shaft, 0..{total:g} m (a number)")
         if not -tol <= z <= total + tol:
             raise ck.fail(key, z, f"an axial position on the shaft, 0..{total:g} m (measured from the left end of "
                                   "the first section): this station is off the shaft")
@@ -1064,6 +1064,12 @@ def _node_at(z: float, node_z: list[float]) -> int:
     """The node (1-based) at axial position ``z`` (a section end after :func:`_split_at_stations`)."""
     k = int(np.argmin([abs(z - x) for x in node_z]))
     return k + 1
+
+
+# what to do instead of a second bearing at a station: linear beside linear, or either beside an oil film
+_ONE_BEARING = {False: "add the stiffnesses and dampings of springs in parallel into one",
+                True: "an oil film is the only bearing at its station; a linear stand-in for it goes in its spring "
+                      "table"}
 
 
 def _linear_bearing(ck: _Checker, t: dict[str, Any], key: str, node: int) -> LinearBearing:

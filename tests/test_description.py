@@ -693,3 +693,292 @@ def test_an_overflowing_value_is_refused_when_the_model_is_built():
         rotor = rotor_from_dict(data)
     with pytest.raises(rl.InputError, match="overflow"):
         rl.build_model(rotor)
+
+
+# -------------------------------------------------------------------------------------------------
+# Issue #14: the new keys (bearings as elements, stations by z, loads), each refused in one line
+# -------------------------------------------------------------------------------------------------
+
+JEFFCOTT = "jeffcott_two_journals.toml"  # two films "A" (z = 0) and "B" (z = 1 m), a disc at z = 0.5 m
+LINEAR = {"z": 0.5, "model": "linear", "kxx": 1e6, "kyy": 1e6}  # a linear bearing added at the disc
+
+
+def _linear(**changes):
+    """A linear bearing (at the disc, z = 0.5 m) appended to the Jeffcott rotor's [[bearings]], as bearings[3]."""
+    return lambda d: d["bearings"].append({**LINEAR, **changes})
+
+
+def _drop(table, index, key):
+    def mutate(d):
+        del d[table][index][key]
+    return mutate
+
+
+ON_SHAFT = "an axial position on the shaft, 0..1 m (a number)"
+# id, mutation of the Jeffcott file, key named, value shown, fragment of what is allowed
+BROKEN_NEW = [
+    # model
+    ("unknown film model", _set("bearings", 0, "model", "long"), "bearings[1].model", "'long'",
+     "one of 'linear', 'short' ('linear': a spring-damper; 'short': Capone's short-bearing oil film"),
+    ("model not a string", _set("bearings", 0, "model", 3), "bearings[1].model", "3", "one of 'linear', 'short'"),
+    ("model case", _set("bearings", 0, "model", "Short"), "bearings[1].model", "'Short'", "one of 'linear', 'short'"),
+    ("film key on a linear bearing", _set("bearings", 0, "model", "linear"), "bearings[1].diameter", "0.05",
+     "for model = 'linear' (diameter is an oil film's key: give model = 'short' for a film)"),
+    ("linear key on a film", _set("bearings", 0, "kxy", 1e6), "bearings[1].kxy", "1000000.0",
+     "for model = 'short' (kxy is a linear bearing's key: give model = 'linear' for one, or put a film's linear "
+     "stand-in in its spring table)"),
+    ("legacy [journal] as a linear bearing",
+     lambda d: d.update(journal={**d["bearings"].pop(1), "model": "linear"}), "journal.model", "'linear'",
+     "one of 'short' ('short': Capone's"),
+    # z
+    ("z as a string", _set("points", 1, "z", "0.5"), "points[2].z", "'0.5'", ON_SHAFT),
+    ("z as a bool", _set("unbalance", 0, "z", True), "unbalance[1].z", "True", ON_SHAFT),
+    ("z NaN", _set("bearings", 1, "z", math.nan), "bearings[2].z", "nan", ON_SHAFT),
+    ("z before the shaft", _set("points", 0, "z", -0.01), "points[1].z", "-0.01",
+     "an axial position on the shaft, 0..1 m (measured from the left end of the first section): this station is "
+     "off the shaft"),
+    ("z beyond the shaft", _set("bearings", 1, "z", 1.2), "bearings[2].z", "1.2", "this station is off the shaft"),
+    ("unbalance off the shaft", _set("unbalance", 0, "z", 1.5), "unbalance[1].z", "1.5", "off the shaft"),
+    ("node and z", _set("points", 1, "node", 2), "points[2].node", "2",
+     "exactly one of node (a node number) or z (axial position, m) per entry"),
+    ("neither node nor z", _drop("points", 1, "z"), "points[2].node", "(missing)", "exactly one of node"),
+    # the linear bearing's full 2x2 matrices
+    ("kxy as a string", _linear(kxy="1e5"), "bearings[3].kxy", "'1e5'",
+     "a finite number, or a list of them (one per speed of speeds_rpm)"),
+    ("kyx NaN", _linear(kyx=math.nan), "bearings[3].kyx", "nan", "a finite number"),
+    ("cxy inf", _linear(cxy=math.inf), "bearings[3].cxy", "inf", "a finite number"),
+    ("cyx a bool", _linear(cyx=False), "bearings[3].cyx", "False", "a finite number"),
+    ("negative direct stiffness", _linear(kyy=-1e6), "bearings[3].kyy", "-1000000.0", "a number >= 0"),
+    ("a table for a coefficient", _linear(cxx={"v": 1.0}), "bearings[3].cxx", "{'v': 1.0}", "a number >= 0"),
+    # speeds_rpm
+    ("speeds_rpm a number", _linear(speeds_rpm=3000.0), "bearings[3].speeds_rpm", "3000.0", "a list"),
+    ("speeds_rpm not increasing", _linear(speeds_rpm=[1000.0, 3000.0, 2000.0], kxx=[1e6, 2e6, 3e6]),
+     "bearings[3].speeds_rpm", "[1000.0, 3000.0, 2000.0]", "strictly increasing speeds (rev/min), one per entry of "
+     "each coefficient's list (2000 follows 3000)"),
+    ("speeds_rpm repeated", _linear(speeds_rpm=[1000.0, 1000.0], kxx=[1e6, 2e6]), "bearings[3].speeds_rpm",
+     "[1000.0, 1000.0]", "(1000 follows 1000)"),
+    ("speeds_rpm of one speed", _linear(speeds_rpm=[1000.0], kxx=[1e6]), "bearings[3].speeds_rpm", "[1000.0]",
+     "a list of two or more speeds >= 0 (rev/min), strictly increasing (coefficients that do not vary are single "
+     "numbers)"),
+    ("speeds_rpm negative", _linear(speeds_rpm=[-1000.0, 1000.0], kxx=[1e6, 2e6]), "bearings[3].speeds_rpm",
+     "[-1000.0, 1000.0]", "a list of two or more speeds >= 0"),
+    ("speeds_rpm as strings", _linear(speeds_rpm=["1000", "2000"], kxx=[1e6, 2e6]), "bearings[3].speeds_rpm",
+     "['1000', '2000']", "a list of two or more speeds >= 0"),
+    ("coefficient list longer than speeds_rpm", _linear(speeds_rpm=[1000.0, 2000.0], kxx=[1e6, 2e6, 3e6]),
+     "bearings[3].kxx", "[1000000.0, 2000000.0, 3000000.0]",
+     "one value per speed of speeds_rpm (2 values, not 3), or one number for all speeds"),
+    ("coefficient list shorter than speeds_rpm", _linear(speeds_rpm=[1000.0, 2000.0, 3000.0], cxy=[1.0, 2.0]),
+     "bearings[3].cxy", "[1.0, 2.0]", "one value per speed of speeds_rpm (3 values, not 2)"),
+    ("coefficient list without speeds_rpm", _linear(kxx=[1e6, 2e6]), "bearings[3].kxx", "[1000000.0, 2000000.0]",
+     "one number (a list needs speeds_rpm, the speeds it holds at)"),
+    ("empty coefficient list", _linear(speeds_rpm=[1000.0, 2000.0], kyx=[]), "bearings[3].kyx", "[]",
+     "a non-empty list of them"),
+    ("NaN inside a coefficient list", _linear(speeds_rpm=[1000.0, 2000.0], kxx=[1e6, math.nan]), "bearings[3].kxx",
+     "[1000000.0, nan]", "a number >= 0, or a list of them"),
+    # loads
+    ("load fx as a string", _set("loads", [{"z": 0.5, "fx": "100"}]), "loads[1].fx", "'100'", "a finite number"),
+    ("load fy NaN", _set("loads", [{"z": 0.5, "fy": math.nan}]), "loads[1].fy", "nan", "a finite number"),
+    ("load fy inf", _set("loads", [{"z": 0.5, "fy": -math.inf}]), "loads[1].fy", "-inf", "a finite number"),
+    ("load of neither fx nor fy", _set("loads", [{"z": 0.5, "label": "gear"}]), "loads[1].fy", "(missing)",
+     "a force in N (give fx, fy or both; a load of neither is none)"),
+    ("load key misspelt", _set("loads", [{"z": 0.5, "Fy": -100.0}]), "loads[1].Fy", "-100.0",
+     "one of the keys node, z, label, fx, fy, source"),
+    ("load off the shaft", _set("loads", [{"z": 2.0, "fy": -100.0}]), "loads[1].z", "2.0", "off the shaft"),
+    ("load label a number", _set("loads", [{"z": 0.5, "fy": -100.0, "label": 7}]), "loads[1].label", "7",
+     "a string"),
+    ("two loads at one station", _set("loads", [{"z": 0.5, "fy": -100.0}, {"node": 2, "fx": 50.0}]),
+     "loads[2].node", "2", "one load per station (loads[1] is at node 2, z = 0.5 m already; add the loads at a "
+     "station into one)"),
+    ("loads a table", _set("loads", {"z": 0.5, "fy": -100.0}), "loads", "{'z': 0.5, 'fy': -100.0}",
+     "[[loads]] (an array of tables)"),
+    # labels
+    ("film label a number", _set("bearings", 0, "label", 1), "bearings[1].label", "1", "a string"),
+    ("duplicate film labels", _set("bearings", 1, "label", "A"), "bearings[2].label", "'A'",
+     "a different label for each oil-film bearing (they name them; bearings[1] has this one)"),
+    ("film label like a node name", _set("bearings", 1, "label", "node1"), "bearings[2].label", "'node1'",
+     "a label not of the form node<k> (that names a film by its node)"),
+    # two bearings at one position
+    ("two films at one z", _set("bearings", 1, "z", 0.0), "bearings[2].z", "0.0",
+     "one bearing (linear or oil film) per station (bearings[1] is at node 1, z = 0 m already; an oil film is "
+     "the only bearing at its station; a linear stand-in for it goes in its spring table)"),
+    ("two films at one node", lambda d: d["bearings"][1].update(node=1, z=None) or d["bearings"][1].pop("z"),
+     "bearings[2].node", "1", "one bearing (linear or oil film) per station (bearings[1] is at node 1"),
+    ("a linear bearing where a film is, by z", _linear(z=1.0), "bearings[3].z", "1.0",
+     "one bearing (linear or oil film) per station (bearings[2] is at node 3, z = 1 m already; an oil film is "
+     "the only bearing at its station"),
+    ("a linear bearing where a film is, by node", lambda d: d["bearings"].append(
+        {"node": 1, "kxx": 1e6, "kyy": 1e6}), "bearings[3].node", "1",
+     "one bearing (linear or oil film) per station (bearings[1] is at node 1, z = 0 m already; an oil film is the "
+     "only bearing"),
+    ("two linear bearings at one z", lambda d: d["bearings"].extend([dict(LINEAR), dict(LINEAR)]), "bearings[4].z",
+     "0.5", "one bearing (linear or oil film) per station (bearings[3] is at node 2, z = 0.5 m already; add the "
+     "stiffnesses and dampings of springs in parallel into one)"),
+    ("a film where a linear bearing is, after a split",
+     lambda d: d["bearings"].insert(0, {**LINEAR, "z": 0.25}) or d["bearings"][2].update(z=0.25),
+     "bearings[3].z", "0.25", "one bearing (linear or oil film) per station (bearings[1] is at z = 0.25 m "
+     "already"),
+]
+
+
+@pytest.mark.parametrize("mutate, key, shown, allowed",
+                         [b[1:] for b in BROKEN_NEW], ids=[b[0] for b in BROKEN_NEW])
+def test_each_new_key_broken_gives_one_line_naming_file_key_value_and_allowed(
+        tmp_path, mutate, key, shown, allowed):
+    data = parsed(JEFFCOTT)
+    mutate(data)
+    msg = refusal(write(tmp_path, data, JEFFCOTT))
+    assert f": {key} = {shown}: allowed: " in msg, msg
+    assert allowed in msg.partition(": allowed: ")[2], msg
+
+
+def test_a_station_on_an_fem_only_stub_given_by_z_is_refused(tmp_path):
+    data = parsed()
+    data["unbalance"][0] = {"z": 0.65, "me": 1e-4}  # the rig's stub runs from 0.63934 m to its end
+    msg = refusal(write(tmp_path, data))
+    assert ": unbalance[1].z = 0.65: allowed: a station of the lumped-mass model, z = 0..0.63934 m (this one lies " \
+           "on an FEM-only end stub)" in msg, msg
+
+
+def test_a_short_film_beyond_ld_one_half_warns_stating_the_expected_error(tmp_path):
+    from rotorlib.errors import ValidityWarning
+
+    data = parsed(JEFFCOTT)
+    data["bearings"][1]["length"] = 0.030  # L/D = 0.6
+    with pytest.warns(ValidityWarning) as record:
+        rotor = load_rotor(write(tmp_path, data, JEFFCOTT))
+    (w,) = record  # one film beyond the range, one warning
+    msg = str(w.message)
+    assert "\n" not in msg, msg
+    assert msg.startswith(f"{JEFFCOTT}: bearings[2] (B, model = 'short'): L/D = 0.6 is above 0.5"), msg
+    # the expected error, as measured against Lund & Thomsen's finite-length tables at L/D = 0.5 (issue #14)
+    assert "stiffness and damping terms are 2-80 % off" in msg and "rigid-rotor threshold 3-13 % too high" in msg, msg
+    assert rotor.journals[1].length == 0.030  # a warning, not an error: computed as asked
+    # a variant made beyond the range warns the same way; L/D = 0.5 itself is inside it
+    with pytest.warns(ValidityWarning, match=r"with_journal: journal\['A'\] \(A\): L/D = 0.8 is above 0.5"):
+        load_rotor("data/jeffcott_two_journals.toml").with_journal("A", length=0.040)
+    data["bearings"][1]["length"] = 0.025
+    data["bearings"][0]["length"] = 0.025
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        load_rotor(write(tmp_path, data, JEFFCOTT)).with_journal(length=0.025)
+
+
+# -------------------------------------------------------------------------------------------------
+# Stations by z: a z inside a section splits it; FEM elements are shared; node numbers are those written
+# -------------------------------------------------------------------------------------------------
+
+def test_a_station_inside_a_section_splits_it_and_the_fem_shares_its_elements():
+    data = parsed("case1_friswell.toml")
+    data["sections"][2]["elements"] = 4  # section 3: z = 0.5 .. 0.75 m
+    whole = rotor_from_dict(data)
+    data["unbalance"] = [{"z": 0.5625, "me": 0.0}]  # a quarter of the way in: nothing physical added
+    split = rotor_from_dict(data)
+    assert split.n_nodes == whole.n_nodes + 1
+    assert [s.length for s in split.sections[2:4]] == [0.0625, 0.1875]
+    assert [s.elements for s in split.sections[2:4]] == [1, 3]  # the 4 elements, in proportion to length
+    assert sum(s.elements for s in split.sections) == sum(s.elements for s in whole.sections)
+    # node numbers given in the file are those of the sections as written: the disc at node 5 stays at 1.0 m
+    assert [split.node_z[p.node - 1] for p in split.points] == [0.5, 1.0] == [whole.node_z[p.node - 1]
+                                                                             for p in whole.points]
+    assert split.unbalances[0].node == 4 and split.node_z[3] == 0.5625
+    # the same mesh, so the same FEM: frequencies equal to round-off (1e-9 relative, summed lengths)
+    a = rl.modal(whole, 3000.0, model="fem").frequencies_hz[:8]
+    b = rl.modal(split, 3000.0, model="fem").frequencies_hz[:8]
+    np.testing.assert_allclose(b, a, rtol=1e-9)
+
+
+def test_elements_are_shared_so_that_they_add_up():
+    from rotorlib.description import _share_elements
+
+    for n, fractions in ((12, [0.25, 0.5, 0.25]), (10, [0.15, 0.3, 0.55]), (3, [0.01, 0.01, 0.98]), (7, [1.0])):
+        shares = _share_elements(n, fractions)
+        assert sum(shares) == n and min(shares) >= 1, (n, fractions, shares)
+        assert all(abs(s - n * f) < 1 for s, f in zip(shares, fractions, strict=True)) or min(fractions) * n < 1
+    assert _share_elements(2, [0.2, 0.3, 0.5]) == [1, 1, 1]  # more pieces than elements: one each
+
+
+def test_the_compressor_stations_by_z():
+    comp = load_rotor("data/compressor.toml")
+    z = {p.label: comp.node_z[p.node - 1] for p in comp.points} | {j.label: comp.node_z[j.node - 1]
+                                                                   for j in comp.journals}
+    assert z == pytest.approx({"coupling hub": 0.0, "impeller 1": 0.55, "impeller 2": 0.85, "DE": 0.18,
+                               "NDE": 1.22}, abs=1e-12)
+    assert [u.node for u in comp.unbalances] == [p.node for p in comp.points[1:]]
+    assert sum(s.elements for s in comp.sections) == 2 + 2 + 3 + 12 + 3 + 2  # as written, shared by the splits
+    assert all(j.length / j.diameter <= 0.5 for j in comp.journals)
+
+
+# -------------------------------------------------------------------------------------------------
+# Tabulated linear bearings, loads, films: read, interpolated, and round-tripped
+# -------------------------------------------------------------------------------------------------
+
+def _everything():
+    """The Jeffcott rotor with each new kind of entry: a tabulated cross-coupled linear bearing, a load, a spring."""
+    data = parsed(JEFFCOTT)
+    data["bearings"].append({"z": 0.25, "model": "linear", "label": "seal", "speeds_rpm": [0.0, 3000.0, 6000.0],
+                             "kxx": [1e6, 2e6, 4e6], "kyy": 1.5e6, "kxy": [0.0, 3e5, 9e5], "kyx": [0.0, -3e5, -9e5],
+                             "cxx": 200.0, "cyy": [100.0, 200.0, 300.0], "cxy": 10.0, "cyx": -10.0})
+    data["bearings"][0]["spring"] = {"kxx": 1e8, "kyy": 1e8, "kxy": 2e7, "cxx": 1e3, "cyy": 1e3}
+    data["loads"] = [{"z": 0.5, "fx": 150.0, "fy": -200.0, "label": "gear mesh"}]
+    return data
+
+
+def test_a_tabulated_bearing_is_read_and_interpolated_not_extrapolated():
+    rotor = rotor_from_dict(_everything())
+    (seal,) = rotor.bearings
+    assert seal.tabulated and seal.speeds_rpm == (0.0, 3000.0, 6000.0) and seal.kyy == (1.5e6,) * 3
+    K, C = seal.coefficients(4500.0)  # halfway between 3000 and 6000: the mean, exactly (linear interpolation)
+    np.testing.assert_array_equal(K, [[3e6, 6e5], [-6e5, 1.5e6]])
+    np.testing.assert_array_equal(C, [[200.0, 10.0], [-10.0, 250.0]])
+    K0, _ = seal.coefficients(0.0)
+    assert K0[0, 0] == 1e6 and K0[0, 1] == 0.0
+    with pytest.raises(rl.InputError) as err:
+        seal.coefficients(6000.1)
+    msg = str(err.value)
+    assert msg == ("seal: speed 6000.1 rev/min: allowed: 0..6000 rev/min, the range of its coefficient table "
+                   "(speeds_rpm); it is not extrapolated"), msg
+    (load,) = rotor.loads
+    assert (rotor.node_z[load.node - 1], load.fx, load.fy, load.label) == (0.5, 150.0, -200.0, "gear mesh")
+    assert rotor.journals[0].spring.kxy == 2e7 and [j.model for j in rotor.journals] == ["short", "short"]
+
+
+def test_new_fields_round_trip_through_to_dict_and_json():
+    from rotorlib.description import rotor_from_plain
+
+    rotor = rotor_from_dict(_everything())
+    again = rotor_from_plain(json.loads(json.dumps(rotor.to_dict())))
+    assert again == rotor and again.fingerprint() == rotor.fingerprint()
+    assert again.bearings[0].kxx == (1e6, 2e6, 4e6) and isinstance(again.bearings[0].speeds_rpm, tuple)
+    assert [j.label for j in again.journals] == ["A", "B"] and again.loads[0].label == "gear mesh"
+    for name in SHIPPED:
+        import warnings
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", rl.errors.ValidityWarning)  # case 2's, asserted above
+            r = load_rotor(DATA / name)
+        assert rotor_from_plain(json.loads(json.dumps(r.to_dict()))) == r, name
+    # each new field is part of the identity
+    for changed in (rotor.replace(loads=()), rotor.replace(journals=(rotor.journals[0].__class__(
+            **{**rotor.journals[0].__dict__, "label": "C"}), rotor.journals[1]))):
+        assert changed.fingerprint() != rotor.fingerprint()
+
+
+# -------------------------------------------------------------------------------------------------
+# Variants of a rotor with several films
+# -------------------------------------------------------------------------------------------------
+
+def test_with_journal_names_one_film_or_changes_all():
+    jeff = load_rotor("data/jeffcott_two_journals.toml")
+    b = jeff.with_journal("B", clearance=60e-6)
+    assert [j.clearance for j in b.journals] == [50e-6, 60e-6]
+    assert jeff.with_journal("node1", viscosity=0.03).journals[0].viscosity == 0.03
+    assert [j.viscosity for j in jeff.with_journal(viscosity=0.01).journals] == [0.01, 0.01]
+    with pytest.raises(RotorFileError) as err:
+        jeff.with_journal("B", clearance=0.0)
+    assert str(err.value) == (f"{jeff.name}: with_journal: journal['B'].clearance = 0.0: allowed: a number > 0")
+    with pytest.raises(rl.InputError) as err:
+        jeff.with_journal("C", clearance=60e-6)
+    assert str(err.value) == (f"{jeff.name}: journal 'C': allowed: an index 0..1, a label ('A', 'B') or 'node<k>' "
+                              "(node1, node3)")
+    with pytest.raises(rl.InputError, match=r"has 2 oil-film bearings \(A, B\): allowed here: a rotor with one"):
+        jeff.journal  # noqa: B018 - the property is what is tested
