@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import dataclasses
 import math
 import signal
 import sys
@@ -321,6 +322,116 @@ def file_probes() -> Iterator[Probe]:
     yield Probe("file", "rotor_from_dict(a list)", lambda fx: rl.rotor_from_dict([1, 2]), "error", ("top level",))
     yield Probe("file", "rotor_from_dict(where=3)", lambda fx: rl.rotor_from_dict(fx.parsed(), where=3), "either",
                 ("where",))
+    yield from new_key_probes()
+
+
+# --- the keys of issue #14 (bearings as elements, stations by z, loads), on the Jeffcott rotor ---------------
+
+_JEFFCOTT = "jeffcott_two_journals.toml"
+
+
+def _jeffcott_all(d: dict) -> None:
+    """The Jeffcott rotor (films A at z = 0, B at z = 1 m) with every new key present: bearings[3] a tabulated,
+    cross-coupled linear bearing at z = 0.5 m, loads[1] a load there."""
+    d["bearings"].append({"z": 0.5, "model": "linear", "label": "seal", "speeds_rpm": [1000.0, 5000.0],
+                          "kxx": [1e6, 2e6], "kyy": 1e6, "kxy": 3e5, "kyx": -3e5, "cxy": 10.0, "cyx": -10.0})
+    d["loads"] = [{"z": 0.5, "fx": 150.0, "fy": -200.0, "label": "gear"}]
+
+
+def _jeffcott(mutate: Callable[[dict], None] | None = None) -> Callable[[Fixtures], rl.Rotor]:
+    def call(fx: Fixtures) -> rl.Rotor:
+        data = fx.parsed(_JEFFCOTT)
+        _jeffcott_all(data)
+        if mutate is not None:
+            mutate(data)
+        return rl.rotor_from_dict(data, where=_JEFFCOTT)
+    return call
+
+
+# (table, index, key, valid value, kind)
+_NEW_KEYS = [
+    ("bearings", 0, "model", "short", "choice"),
+    ("bearings", 2, "model", "linear", "choice"),
+    ("bearings", 0, "label", "A", "text"),
+    ("loads", 0, "label", "gear", "text"),
+    ("bearings", 0, "z", 0.0, "z"),
+    ("bearings", 2, "z", 0.5, "z"),
+    ("points", 1, "z", 0.5, "z"),
+    ("unbalance", 0, "z", 0.5, "z"),
+    ("loads", 0, "z", 0.5, "z"),
+    ("loads", 0, "fx", 150.0, "force"),
+    ("loads", 0, "fy", -200.0, "force"),
+    ("bearings", 2, "kxy", 3e5, "coefficient"),
+    ("bearings", 2, "kyx", -3e5, "coefficient"),
+    ("bearings", 2, "cxy", 10.0, "coefficient"),
+    ("bearings", 2, "cyx", -10.0, "coefficient"),
+    ("bearings", 2, "kxx", [1e6, 2e6], "table"),
+    ("bearings", 2, "speeds_rpm", [1000.0, 5000.0], "speeds"),
+]
+_NEW_BAD: dict[str, list[tuple[str, Any]]] = {
+    "choice": [("unknown", "long"), ("capitalised", "Short"), ("a number", 3), ("bool", True), ("list", ["short"]),
+               ("empty", "")],
+    "text": [("a number", 3), ("bool", True), ("list", ["A"]), ("table", {"v": "A"})],
+    "z": [("string", "0.5"), ("bool", True), ("list", [0.5]), ("table", {"v": 0.5}), ("NaN", math.nan),
+          ("inf", math.inf), ("-inf", -math.inf), ("before the shaft", -0.1), ("beyond the shaft", 1.5)],
+    "force": [("string", "150"), ("bool", True), ("list", [150.0]), ("table", {"v": 150.0}), ("NaN", math.nan),
+              ("inf", math.inf), ("-inf", -math.inf)],
+    "coefficient": [("string", "1e5"), ("bool", True), ("table", {"v": 1.0}), ("NaN", math.nan), ("inf", math.inf),
+                    ("-inf", -math.inf), ("list of one for two speeds", [1.0]), ("list of three", [1.0, 2.0, 3.0])],
+    "table": [("too short", [1e6]), ("too long", [1e6, 2e6, 3e6]), ("a string inside", [1e6, "2e6"]),
+              ("NaN inside", [1e6, math.nan]), ("negative inside", [1e6, -2e6]), ("empty", [])],
+    "speeds": [("a number", 3000.0), ("empty", []), ("one speed", [1000.0]), ("decreasing", [5000.0, 1000.0]),
+               ("repeated", [1000.0, 1000.0]), ("strings", ["1000", "5000"]), ("NaN inside", [math.nan, 5000.0]),
+               ("negative inside", [-1.0, 5000.0]), ("a table", {"v": 1000.0})],
+}
+
+
+def new_key_probes() -> Iterator[Probe]:
+    """Each new key broken in each way; two bearings at one station; the film's validity range; valid forms."""
+    for table, index, key, _good, kind in _NEW_KEYS:
+        k = _key(table, index, key)
+        for what, v in _NEW_BAD[kind]:
+            yield Probe("file", f"{_JEFFCOTT}: {k} {what}", _jeffcott(_setter(table, index, key, v)), "error", (k,))
+    yield Probe("file", f"{_JEFFCOTT}: bearings[3].speeds_rpm missing (lists stay)",
+                _jeffcott(_setter("bearings", 2, "speeds_rpm", _DELETE)), "error", ("bearings[3].kxx",))
+    yield Probe("file", f"{_JEFFCOTT}: loads[1] with neither fx nor fy",
+                _jeffcott(lambda d: d["loads"][0].pop("fx") and d["loads"][0].pop("fy")), "error", ("loads[1]",))
+    yield Probe("file", f"{_JEFFCOTT}: a film with a linear bearing's key",
+                _jeffcott(_setter("bearings", 0, "kxx", 1e6)), "error", ("bearings[1].kxx",))
+    yield Probe("file", f"{_JEFFCOTT}: bearings[1] and bearings[2] labelled alike",
+                _jeffcott(_setter("bearings", 1, "label", "A")), "error", ("bearings[2].label",))
+    # two bearings at one station: by z and by node, film beside film and linear beside film
+    yield Probe("file", f"{_JEFFCOTT}: two films at z = 0", _jeffcott(_setter("bearings", 1, "z", 0.0)), "error",
+                ("bearings[2].z",))
+    yield Probe("file", f"{_JEFFCOTT}: two films at node 1",
+                _jeffcott(lambda d: d["bearings"][1].pop("z") and d["bearings"][1].update(node=1)), "error",
+                ("bearings[2].node",))
+    yield Probe("file", f"{_JEFFCOTT}: a linear bearing at a film's z", _jeffcott(_setter("bearings", 2, "z", 1.0)),
+                "error", ("bearings[3].z",))
+    yield Probe("file", f"{_JEFFCOTT}: a linear bearing at a film's node",
+                _jeffcott(lambda d: d["bearings"][2].pop("z") and d["bearings"][2].update(node=1)), "error",
+                ("bearings[3].node",))
+    yield Probe("file", f"{_JEFFCOTT}: a point by node and by z",
+                _jeffcott(_setter("points", 1, "node", 2)), "error", ("points[2].node",))
+    yield Probe("file", "rig.toml: an unbalance on the FEM-only stub by z",
+                lambda fx: _mutated(fx, lambda d: d["unbalance"][0].pop("node") and d["unbalance"][0].update(z=0.65)),
+                "error", ("unbalance[1].z",))
+    yield Probe("file", "rig.toml: [journal] model = 'linear'", _loading(_setter("journal", None, "model", "linear")),
+                "error", ("journal.model",))
+    # beyond the short-bearing film's range: a warning stating the expected error, not an error
+    yield Probe("file", f"{_JEFFCOTT}: bearings[2].length = 0.03 (L/D = 0.6)",
+                _jeffcott(_setter("bearings", 1, "length", 0.03)), "warn", ("bearings[2]",))
+    # valid forms
+    yield Probe("valid", f"{_JEFFCOTT}: every new key", _jeffcott(), "fine",
+                check=lambda r: r.n_nodes == 3 and len(r.journals) == 2 and r.loads[0].fy == -200.0)
+    yield Probe("valid", f"{_JEFFCOTT}: z as np.float64 and Python int",
+                _jeffcott(lambda d: [d["points"][1].update(z=np.float64(0.5)), d["bearings"][1].update(z=1)]), "fine",
+                check=lambda r: [j.node for j in r.journals] == [1, 3])
+    yield Probe("valid", f"{_JEFFCOTT}: a station inside a section (split)",
+                _jeffcott(lambda d: d["unbalance"][0].update(z=0.25)), "fine", check=lambda r: r.n_nodes == 4)
+    yield Probe("valid", f"{_JEFFCOTT}: speeds_rpm from 0 rev/min",
+                _jeffcott(_setter("bearings", 2, "speeds_rpm", [0, 5000])), "fine",
+                check=lambda r: r.bearings[0].coefficients(0.0)[0][0, 0] == 1e6)
 
 
 # --- arguments --------------------------------------------------------------------------------------------
@@ -403,8 +514,9 @@ def argument_probes() -> Iterator[Probe]:
     yield from _choice_probes("build_model", "model", lambda fx, v: rl.build_model(fx.rig, v))
     yield from _choice_probes("build_model", "journal", lambda fx, v: rl.build_model(fx.rig, "lmm", v))
     yield Probe("args", "build_model: journal='spring' without [journal.spring]",
-                lambda fx: rl.build_model(fx.rig.replace(journal=fx.rig.journal.__class__(
-                    **{**fx.rig.journal.__dict__, "spring": None}), damping=None), "lmm", "spring"),
+                lambda fx: rl.build_model(fx.rig.replace(journals=tuple(dataclasses.replace(j, spring=None)
+                                                                        for j in fx.rig.journals), damping=None),
+                                          "lmm", "spring"),
                 "error", ("spring",))
 
     # modal
