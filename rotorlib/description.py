@@ -965,6 +965,13 @@ def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, lis
                 or modes[0] == modes[1]:
             raise ck.fail("damping.modes", modes, "two distinct mode numbers >= 1, e.g. [1, 2]")
         damping = Damping((float(ratios[0]), float(ratios[1])), (modes[0], modes[1]))
+        # the fit is made at rest, where a plain bearing has no film: each film stands there as its spring table
+        for j, key in zip(journals, journal_keys, strict=True):
+            if j.spring is None or j.spring.tabulated:
+                raise ck.fail(f"{key}.spring", _MISSING if j.spring is None else "(a table over speeds_rpm)",
+                              "a spring table of constant coefficients on every oil film when [damping] is given "
+                              "(the Rayleigh fit holds at the undamped modes at rest, each film as its spring), "
+                              "or no [damping]")
 
     shaft_mass = "massless"
     if "lmm" in data:

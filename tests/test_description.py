@@ -982,3 +982,14 @@ def test_with_journal_names_one_film_or_changes_all():
                               "(node1, node3)")
     with pytest.raises(rl.InputError, match=r"has 2 oil-film bearings \(A, B\): allowed here: a rotor with one"):
         jeff.journal  # noqa: B018 - the property is what is tested
+
+
+def test_rayleigh_damping_needs_each_film_s_spring_stand_in(tmp_path):
+    data = parsed(JEFFCOTT)
+    data["damping"] = {"ratios": [0.01, 0.02]}
+    msg = refusal(write(tmp_path, data, JEFFCOTT))
+    assert ": bearings[1].spring = (missing): allowed: a spring table of constant coefficients on every oil film " \
+           "when [damping] is given" in msg, msg
+    for b in data["bearings"]:
+        b["spring"] = {"kxx": 1e8, "kyy": 1e8}
+    assert load_rotor(write(tmp_path, data, JEFFCOTT)).damping.ratios == (0.01, 0.02)
