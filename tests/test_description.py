@@ -993,3 +993,15 @@ def test_rayleigh_damping_needs_each_film_s_spring_stand_in(tmp_path):
     for b in data["bearings"]:
         b["spring"] = {"kxx": 1e8, "kyy": 1e8}
     assert load_rotor(write(tmp_path, data, JEFFCOTT)).damping.ratios == (0.01, 0.02)
+
+
+def test_the_guide_s_worked_example_is_the_shipped_jeffcott_file_and_its_table_example_loads():
+    import re
+
+    text = (DATA / "README.md").read_text()
+    jeffcott_block, seal_block = re.findall(r"```toml\n(.*?)```", text, flags=re.S)
+    assert rotor_from_dict(tomllib.loads(jeffcott_block)) == load_rotor(DATA / JEFFCOTT)  # the guide cannot drift
+    data = parsed(JEFFCOTT)
+    data["bearings"] += tomllib.loads(seal_block)["bearings"]
+    (seal,) = rotor_from_dict(data).bearings
+    assert seal.label == "seal" and seal.coefficients(1500.0)[0][0, 0] == 1.5e6
