@@ -499,9 +499,7 @@ def plot_mode_shapes(
                 fontsize=7.5,
                 color="0.3",
             )
-    supports = [b.node for b in rotor.bearings]
-    if rotor.journal is not None:
-        supports.append(rotor.journal.node)
+    supports = [b.node for b in rotor.bearings] + [j.node for j in rotor.journals]
     for node in supports:
         ax.plot([node_z[node - 1]], [0], "^", color="k", ms=8, zorder=4, clip_on=False)
     ax.set_ylim(-1.15, 1.3)
