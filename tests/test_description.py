@@ -661,6 +661,7 @@ SLIPS = [
 ]
 
 
+@pytest.mark.filterwarnings("ignore::rotorlib.errors.ValidityWarning")  # the L/D = 4 slip is beyond 0.5 as well
 @pytest.mark.parametrize("table, index, key, value, named", SLIPS, ids=[s[4] for s in SLIPS])
 def test_a_unit_slip_loads_with_a_plausibility_warning_naming_the_value(table, index, key, value, named):
     from rotorlib.errors import PlausibilityWarning, RotorlibWarning
