@@ -1006,3 +1006,33 @@ def test_the_guide_s_worked_example_is_the_shipped_jeffcott_file_and_its_table_e
     data["bearings"] += tomllib.loads(seal_block)["bearings"]
     (seal,) = rotor_from_dict(data).bearings
     assert seal.label == "seal" and seal.coefficients(1500.0)[0][0, 0] == 1.5e6
+
+
+def test_the_compressor_file_s_calculated_values_hold():
+    """Each [CALC] value in data/compressor.toml's comments, re-derived here from the file's other values."""
+    comp = load_rotor("data/compressor.toml")
+    z = comp.node_z
+    shaft = [(s.density * s.area * s.length, z[i] + s.length / 2) for i, s in enumerate(comp.sections)]
+    masses = shaft + [(p.mass, z[p.node - 1]) for p in comp.points]
+    total = sum(m for m, _ in masses)
+    assert round(sum(m for m, _ in shaft), 1) == 60.2 and round(total, 1) == 156.2
+    # two supports: moments about the DE journal give the NDE reaction (lever rule), independent of the films
+    z_de, z_nde = (z[j.node - 1] for j in comp.journals)
+    nde = sum(m * (zm - z_de) for m, zm in masses) / (z_nde - z_de) * comp.gravity
+    de = total * comp.gravity - nde
+    assert (round(de), round(nde)) == (825, 708)
+    # API 617: U = 4 W / N oz-in = 6350 W / N g mm (W kg, N rev/min; 4 oz-in/lb in g mm/kg, to 0.01 %)
+    assert abs(4 * 28.349523125 * 25.4 / 0.45359237 / 6350 - 1) < 1e-4
+    w = [f / comp.gravity for f in (de, nde)]
+    assert [round(6350 * x / 10_000) for x in w] == [53, 46]
+    assert all(u.me == 5e-4 for u in comp.unbalances) and 9 < 5e-4 / (53e-6) < 10  # "about ten times"
+    # tip speed of the 380 mm impellers at 10,000 rev/min; the impellers' Jd = Jp / 2 + m w^2 / 12 (w = 80 mm)
+    assert round(math.pi * 0.38 * 10_000 / 60) == 199
+    for p in comp.points[1:]:
+        assert round(p.Jp / 2 + p.mass * 0.08**2 / 12, 2) == p.Jd and round(math.sqrt(p.Jp / p.mass), 3) == 0.120
+    # ISO VG 32 at 50 C by ASTM D341 (Walther: log log (nu + 0.7) linear in log T) from 32 at 40 C, 5.4 at 100 C
+    a, b = (math.log10(math.log10(nu + 0.7)) for nu in (32.0, 5.4))
+    slope = (a - b) / (math.log10(373.15) - math.log10(313.15))
+    nu50 = 10 ** 10 ** (a - slope * (math.log10(323.15) - math.log10(313.15))) - 0.7
+    assert round(nu50, 1) == 21.5 and all(round(nu50 * 1e-6 * 860, 4) == j.viscosity for j in comp.journals)
+    assert all(round(2 * j.clearance / j.diameter, 6) == 1.5e-3 for j in comp.journals)
