@@ -1,10 +1,11 @@
 """Bad arguments get a one-line InputError, valid numpy values are accepted (issue #13, finding group 5).
 
-``test_probe_harness_*`` run the whole probe list of ``tools/probe_inputs.py`` (771 probes: every key of a rotor
-file broken in every way, bad arguments to every public function, valid numpy forms, faults; under a minute on this
-machine, integrations kept to 2-16 revolutions of 64 steps at one or two speeds) and assert no raw traceback, no
-silent wrong result and no hang. The tests after them pin the findings one by one, with the message they give.
-The description findings (duplicates, clearance, unit slips, E, BOM) are pinned in ``tests/test_description.py``.
+``test_probe_harness_*`` run the whole probe list of ``tools/probe_inputs.py`` (over 900 probes: every key of the
+rig's file and every key issue #14 added, on the Jeffcott rotor, broken in every way, bad arguments to every public
+function, valid numpy forms, faults; under a minute on this machine, integrations kept to 2-16 revolutions of 64
+steps at one or two speeds) and assert no raw traceback, no silent wrong result and no hang. The tests after them
+pin the findings one by one, with the message they give. The description findings (duplicates, clearance, unit
+slips, E, BOM, the new keys, stations by z) are pinned in ``tests/test_description.py``.
 """
 
 from __future__ import annotations
