@@ -31,7 +31,7 @@ import math
 import textwrap
 import time
 from collections import OrderedDict
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -39,11 +39,20 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from .description import Rotor, load_rotor
-from .errors import RotorlibError
+from .errors import InputError, RotorlibError
 from .newmark import TimeResult, integrate
+from .parameters import (
+    PAPER_DEFAULT_SPEED_RPM,
+    PAPER_SPEED_RANGE,
+    apply,
+    film_name,
+    is_paper_shape,
+    parameter,
+    speed_range,
+)
 from .regimes import Regime, classify
 from .signal import Components, Spectrum, amplitude_spectrum, named_components
-from .sweeps import Sweep, reference_frequencies, require_two_disc_rotor, sweep
+from .sweeps import Sweep, reference_frequencies, sweep
 
 if TYPE_CHECKING:  # the numerics never import matplotlib
     from matplotlib.figure import Figure
@@ -59,14 +68,18 @@ __all__ = [
     "ExplorerState",
     "compute_cascade",
     "compute_state",
+    "default_cascade_speeds",
     "explorer_figure",
+    "slider_names",
 ]
 
-SPEED_RANGE = (600.0, 16000.0)
-"""Speeds the explorer offers (rev/min): the paper's sweeps (Sect. 4)."""
+SPEED_RANGE = PAPER_SPEED_RANGE
+"""Speeds the explorer offers for the paper's shape (rev/min): the paper's sweeps (Sect. 4). Other rotors: their
+own range (:func:`rotorlib.parameters.speed_range`)."""
 
-DEFAULT_SPEED_RPM = 5000.0
-"""Start speed: in oil whip under the first loading condition, synchronous under the second (Table 5)."""
+DEFAULT_SPEED_RPM = PAPER_DEFAULT_SPEED_RPM
+"""Start speed of the paper's shape: in oil whip under the first loading condition, synchronous under the second
+(Table 5)."""
 
 CASCADE_SPEEDS = tuple(float(s) for s in range(600, 16001, 100))
 """The coarse grid of the precomputed cascade (rev/min): 155 speeds, a few seconds on two cores."""
@@ -80,6 +93,42 @@ DISPLAY_REVOLUTIONS = 10
 # ------------------------------------------------------------------------------------------------------------------
 
 
+def _require(rotor: Any, who: str = "explorer") -> Rotor:
+    """A Rotor with at least one oil film (the panels show a journal's orbit); else a one-line refusal."""
+    if not isinstance(rotor, Rotor):
+        raise InputError(f"{who}: got {type(rotor).__name__}: allowed: a Rotor (rotorlib.load_rotor)")
+    if not rotor.journals:
+        raise InputError(f"{who}: {rotor.name} has no oil-film bearing: allowed: a rotor with at least one (the "
+                         "explorer shows a journal's orbit)")
+    return rotor
+
+
+def slider_names(rotor: Rotor) -> list[str]:
+    """The parameters (:mod:`rotorlib.parameters` names) the explorer has a slider for, in the sliders' order.
+
+    The speed, every unbalance's magnitude, the phases (for the paper's shape, one oil film and two unbalances: the
+    phase of disc 2 from disc 1, ``phase_deg``, as the paper's loading conditions name it; otherwise every
+    unbalance's angle), and the films' clearance and viscosity (one film: ``clearance``, ``viscosity``; several:
+    each film's, ``journal[X].clearance``...).
+
+    Examples
+    --------
+    >>> slider_names(load_rotor("data/rig.toml"))
+    ['speed', 'unbalance[1].me', 'unbalance[2].me', 'phase_deg', 'clearance', 'viscosity']
+    >>> slider_names(load_rotor("data/jeffcott_two_journals.toml"))  # doctest: +NORMALIZE_WHITESPACE
+    ['speed', 'unbalance[1].me', 'unbalance[1].phase_deg', 'journal[A].clearance', 'journal[A].viscosity',
+     'journal[B].clearance', 'journal[B].viscosity']
+    """
+    _require(rotor)
+    n = len(rotor.unbalances)
+    names = ["speed", *(f"unbalance[{i}].me" for i in range(1, n + 1))]
+    names += ["phase_deg"] if is_paper_shape(rotor) else [f"unbalance[{i}].phase_deg" for i in range(1, n + 1)]
+    if len(rotor.journals) == 1:
+        return [*names, "clearance", "viscosity"]
+    return names + [f"{film_name(rotor, i)}.{k}" for i in range(len(rotor.journals)) for k in ("clearance",
+                                                                                              "viscosity")]
+
+
 @dataclass(frozen=True)
 class ExplorerSettings:
     """The values of the explorer's sliders, in SI units and rev/min.
@@ -89,14 +138,18 @@ class ExplorerSettings:
     speed_rpm : float
         Shaft speed (rev/min).
     me : tuple of float
-        Unbalance magnitude of each disc, ``(disc 1, disc 2)`` in kg m (Eq. (4)).
-    phase_deg : float
-        Angle of the unbalance of disc 2 from that of disc 1 (deg): 0 is the paper's first loading condition, 180
-        its second (Sect. 4, Fig. 9). Disc 1's unbalance stays at angle 0.
-    clearance : float
-        Radial clearance of the journal bearing (m).
-    viscosity : float
-        Oil viscosity (Pa s).
+        Magnitude of every unbalance, in the description's order (kg m, Eq. (4)).
+    phase_deg : float or tuple of float
+        For the paper's shape (one oil film, two unbalances): the angle of the unbalance of disc 2 from that of
+        disc 1 (deg), 0 the paper's first loading condition, 180 its second (Sect. 4, Fig. 9); disc 1 keeps its
+        angle. For any other rotor, the angle of every unbalance.
+    clearance, viscosity : float or tuple of float
+        Radial clearance (m) and oil viscosity (Pa s): of the film, or of each film (in ``rotor.journals`` order)
+        of a rotor with several.
+    films : tuple of str
+        The films' names (``journal[A]``...), for the text; not compared.
+
+    :meth:`values` gives them by parameter name (:mod:`rotorlib.parameters`), :meth:`from_values` reads them so.
 
     Examples
     --------
@@ -105,29 +158,76 @@ class ExplorerSettings:
     (5000.0, (0.00011838, 0.00011838), 0.0, 0.0003, 0.04)
     >>> s.configuration == replace(s, speed_rpm=3000.0).configuration   # the speed is not configuration
     True
+    >>> j = ExplorerSettings.default(load_rotor("data/jeffcott_two_journals.toml"))
+    >>> j.speed_rpm, j.me, j.phase_deg, j.clearance, j.viscosity
+    (2380.0, (0.0002,), (0.0,), (5e-05, 5e-05), (0.02, 0.02))
     """
 
     speed_rpm: float
-    me: tuple[float, float]
-    phase_deg: float
-    clearance: float
-    viscosity: float
+    me: tuple[float, ...]
+    phase_deg: float | tuple[float, ...]
+    clearance: float | tuple[float, ...]
+    viscosity: float | tuple[float, ...]
+    films: tuple[str, ...] = field(default=(), compare=False)
 
     @classmethod
-    def default(cls, rotor: Rotor, speed_rpm: float = DEFAULT_SPEED_RPM) -> ExplorerSettings:
-        """The rotor as described (its disc unbalances, journal clearance and viscosity) at ``speed_rpm``."""
-        require_two_disc_rotor(rotor, "explorer")
-        u1, u2 = rotor.unbalances
-        return cls(float(speed_rpm), (float(u1.me), float(u2.me)), float(u2.phase_deg - u1.phase_deg),
-                   float(rotor.journal.clearance), float(rotor.journal.viscosity))
+    def default(cls, rotor: Rotor, speed_rpm: float | None = None) -> ExplorerSettings:
+        """The rotor as described (its unbalances, films) at ``speed_rpm`` (default: the rotor's start speed,
+        :func:`rotorlib.parameters.speed_range`; 5,000 rev/min for the paper's shape)."""
+        _require(rotor)
+        start = speed_range(rotor)[2] if speed_rpm is None else speed_rpm
+        values = {n: parameter(rotor, n, "explorer").value for n in slider_names(rotor)[1:]}
+        return cls.from_values(rotor, float(start), values)
+
+    @classmethod
+    def from_values(cls, rotor: Rotor, speed_rpm: float, values: Mapping[str, float]) -> ExplorerSettings:
+        """Settings from the values of :func:`slider_names` (but the speed), by name.
+
+        Examples
+        --------
+        >>> rig = load_rotor("data/rig.toml")
+        >>> s = ExplorerSettings.from_values(rig, 3000.0, {**ExplorerSettings.default(rig).values(rig),
+        ...                                                 "phase_deg": 180.0})
+        >>> s.phase_deg, s.speed_rpm
+        (180.0, 3000.0)
+        """
+        names = slider_names(rotor)[1:]
+        if set(values) != set(names):
+            raise InputError(f"ExplorerSettings.from_values: names {sorted(values)}: allowed: exactly "
+                             f"{', '.join(names)}")
+        n = len(rotor.unbalances)
+        me = tuple(float(values[f"unbalance[{i}].me"]) for i in range(1, n + 1))
+        phase = (float(values["phase_deg"]) if "phase_deg" in values else
+                 tuple(float(values[f"unbalance[{i}].phase_deg"]) for i in range(1, n + 1)))
+        if len(rotor.journals) == 1:
+            film = (float(values["clearance"]), float(values["viscosity"]))
+        else:
+            film = tuple(tuple(float(values[f"{film_name(rotor, i)}.{k}"]) for i in range(len(rotor.journals)))
+                         for k in ("clearance", "viscosity"))
+        films = tuple(film_name(rotor, i) for i in range(len(rotor.journals)))
+        return cls(float(speed_rpm), me, phase, *film, films=films)
+
+    def values(self, base: Rotor) -> dict[str, float]:
+        """The settings but the speed, by parameter name (:func:`slider_names`), checked against ``base``'s shape."""
+        names = slider_names(base)[1:]
+        n, nf = len(base.unbalances), len(base.journals)
+        flat: list[Any] = list(_seq(self.me, n, "me"))
+        flat += [self.phase_deg] if "phase_deg" in names else list(_seq(self.phase_deg, n, "phase_deg"))
+        if nf == 1:
+            flat += [self.clearance, self.viscosity]
+        else:
+            for c, v in zip(_seq(self.clearance, nf, "clearance"), _seq(self.viscosity, nf, "viscosity"), strict=True):
+                flat += [c, v]
+        return dict(zip(names, flat, strict=True))
 
     @property
     def configuration(self) -> tuple[float, ...]:
         """Everything but the speed: what the precomputed cascade depends on."""
-        return (*self.me, self.phase_deg, self.clearance, self.viscosity)
+        return tuple(v for f in (self.me, self.phase_deg, self.clearance, self.viscosity)
+                     for v in (f if isinstance(f, tuple) else (f,)))
 
     def rotor(self, base: Rotor) -> Rotor:
-        """The variant of ``base`` with these unbalances and this journal film.
+        """The variant of ``base`` with these unbalances and films (:func:`rotorlib.parameters.apply`).
 
         Raises the description's :class:`~rotorlib.errors.RotorFileError` for a value it refuses (a negative
         unbalance, a clearance or viscosity <= 0).
@@ -139,15 +239,36 @@ class ExplorerSettings:
         >>> [u.phase_deg for u in v.unbalances], v.journal.viscosity
         ([0.0, 180.0], 0.048)
         """
-        require_two_disc_rotor(base, "explorer")
-        return base.with_unbalance(tuple(self.me), (0.0, float(self.phase_deg))).with_journal(
-            clearance=self.clearance, viscosity=self.viscosity
-        )
+        _require(base)
+        return apply(base, self.values(base), "explorer")
 
     def describe(self) -> str:
         """One line: the configuration in the paper's units."""
-        return (f"u1 = {self.me[0]:.3e} kg m, u2 = {self.me[1]:.3e} kg m, phase {self.phase_deg:g} deg, "
-                f"c = {self.clearance * 1e6:.3g} µm, η = {self.viscosity:.3g} Pa s")
+        if not isinstance(self.phase_deg, tuple):  # the paper's shape
+            return (f"u1 = {self.me[0]:.3e} kg m, u2 = {self.me[1]:.3e} kg m, phase {self.phase_deg:g} deg, "
+                    f"c = {self.clearance * 1e6:.3g} µm, η = {self.viscosity:.3g} Pa s")
+        return "; ".join(self._lines())
+
+    def _lines(self) -> list[str]:
+        """The configuration, a few lines of at most 46 characters (the text panel's width)."""
+        if not isinstance(self.phase_deg, tuple):  # the paper's shape
+            return [f"u1 = {self.me[0]:.3e} kg m, u2 = {self.me[1]:.3e} kg m",
+                    f"phase of disc 2: {self.phase_deg:g} deg",
+                    f"c = {self.clearance * 1e6:.3g} µm, η = {self.viscosity:.3g} Pa s"]
+        lines = [f"u{i} = {m:.3e} kg m at {p:g} deg" for i, (m, p) in enumerate(zip(self.me, self.phase_deg,
+                                                                                       strict=True), 1)]
+        cs = self.clearance if isinstance(self.clearance, tuple) else (self.clearance,)
+        vs = self.viscosity if isinstance(self.viscosity, tuple) else (self.viscosity,)
+        names = self.films or tuple(f"film {i}" for i in range(1, len(cs) + 1))
+        return lines + [f"{f}: c = {c * 1e6:.3g} µm, η = {v:.3g} Pa s" for f, c, v in zip(names, cs, vs, strict=True)]
+
+
+def _seq(v: Any, n: int, name: str) -> tuple[Any, ...]:
+    """``v`` as n values (one per unbalance or film); a wrong count is refused in one line."""
+    if not isinstance(v, tuple | list) or len(v) != n:
+        raise InputError(f"explorer: {name} = {v!r}: allowed: a tuple of {n} values (one per "
+                         f"{'unbalance' if name in ('me', 'phase_deg') else 'film'})")
+    return tuple(v)
 
 
 @dataclass
@@ -171,6 +292,8 @@ class ExplorerState:
         fn1 and fn2 of the variant at rest with the journal as its spring: the references for naming lines.
     error : str or None
         The library's one-line message when the speed could not be computed (contact, divergence, refused value).
+    film : int
+        Index in ``rotor.journals`` of the film whose orbit the state classifies and the panels show.
     seconds : dict
         Wall time of the steps: ``integrate`` (variant, model, static equilibrium, time integration, fn1/fn2) and
         ``classify`` (regime, spectrum, names).
@@ -185,6 +308,7 @@ class ExplorerState:
     fn_ref_hz: tuple[float, float] | None
     error: str | None
     seconds: dict[str, float] = field(default_factory=dict)
+    film: int = 0
 
     @property
     def ok(self) -> bool:
@@ -193,15 +317,21 @@ class ExplorerState:
 
     @property
     def journal_node(self) -> int | None:
-        return None if self.rotor is None else self.rotor.journal.node
+        """Node of the film shown."""
+        return None if self.rotor is None else self.rotor.journals[self.film].node
+
+    @property
+    def clearance(self) -> float | None:
+        """Radial clearance of the film shown (m)."""
+        return None if self.rotor is None else self.rotor.journals[self.film].clearance
 
     @property
     def max_eccentricity(self) -> float | None:
-        """Largest journal eccentricity ratio over the recorded revolutions (None after an error)."""
+        """Largest eccentricity ratio of the film shown over the recorded revolutions (None after an error)."""
         if self.run is None:
             return None
         n = self.journal_node
-        return float(np.max(np.hypot(self.run[f"x{n}"], self.run[f"y{n}"])) / self.settings.clearance)
+        return float(np.max(np.hypot(self.run[f"x{n}"], self.run[f"y{n}"])) / self.clearance)
 
     def regime_line(self) -> str:
         """Kind and category of the motion, with its strongest sub-synchronous line (or the error)."""
@@ -231,22 +361,27 @@ class ExplorerState:
             lines.append(f"Named components of y{self.journal_node}, strongest first:")
             lines += [f"  {p.name:<10s} {p.freq_hz:7.3g} Hz {p.amplitude * 1e6:7.3g} µm" for p in named]
             e = self.max_eccentricity
-            lines.append(f"Journal: eccentricity ratio up to {e:.2f},")
-            lines.append(f"  thinnest film {(1 - e) * s.clearance * 1e6:.3g} µm")
+            which = "" if len(self.rotor.journals) == 1 else f" {film_name(self.rotor, self.film)}"
+            lines.append(f"Journal{which}: eccentricity ratio up to {e:.2f},")
+            lines.append(f"  thinnest film {(1 - e) * self.clearance * 1e6:.3g} µm")
         else:
             lines.append(f"Regime: {self.regime_line()}")
-        lines += ["Configuration:", f"  u1 = {s.me[0]:.3e} kg m, u2 = {s.me[1]:.3e} kg m",
-                  f"  phase of disc 2: {s.phase_deg:g} deg",
-                  f"  c = {s.clearance * 1e6:.3g} µm, η = {s.viscosity:.3g} Pa s"]
+        lines += ["Configuration:", *(f"  {t}" for t in s._lines())]
         if self.fn_ref_hz is not None:
             lines.append(f"References: fn1 = {self.fn_ref_hz[0]:.3g} Hz, fn2 = {self.fn_ref_hz[1]:.3g} Hz")
         return "\n".join(lines)
 
 
-def _journal_dofs(rotor: Rotor) -> tuple[str, ...]:
-    """Journal and disc translations (the sweep's default DOFs), journal first."""
-    nodes = [rotor.journal.node] + [u.node for u in rotor.unbalances if u.node != rotor.journal.node]
+def _journal_dofs(rotor: Rotor, film: int) -> tuple[str, ...]:
+    """Journal and disc translations (the sweep's default DOFs): the film shown first, the other films, the
+    unbalanced nodes."""
+    nodes = [rotor.journals[film].node, *(j.node for j in rotor.journals), *(u.node for u in rotor.unbalances)]
     return tuple(f"{d}{n}" for n in dict.fromkeys(nodes) for d in ("x", "y"))
+
+
+def _film(rotor: Rotor, film: int | str | None) -> int:
+    """Index of the film to show: ``film`` by index, label or ``node<k>`` (Rotor.journal_index), default the first."""
+    return 0 if film is None else rotor.journal_index(film)
 
 
 def compute_state(
@@ -257,6 +392,7 @@ def compute_state(
     discard: int = 200,
     steps_per_rev: int = 128,
     model: str = "lmm",
+    film: int | str | None = None,
 ) -> ExplorerState:
     """Integrate one speed of the configuration given by ``settings`` and classify its motion.
 
@@ -275,6 +411,8 @@ def compute_state(
         Recorded and discarded revolutions, Newmark steps per revolution (the paper's 100, 200, 128). Fewer
         discarded revolutions do not leave a settled regime everywhere (see notebook 08).
     model : {"lmm", "fem"}
+    film
+        The film whose orbit is classified and shown (index, label or ``"node<k>"``); default the first.
 
     Returns
     -------
@@ -294,16 +432,17 @@ def compute_state(
     """
     t0 = time.perf_counter()
     variant = None
+    k = _film(_require(rotor), film)
     try:
         variant = settings.rotor(rotor)
         run = integrate(variant, settings.speed_rpm, revolutions, steps_per_rev, discard,
-                        dofs=_journal_dofs(variant), model=model)
+                        dofs=_journal_dofs(variant, k), model=model)
         fn_ref = reference_frequencies(variant, model)
     except RotorlibError as e:
         return ExplorerState(settings, variant, None, None, None, None, None, str(e),
-                             {"integrate": time.perf_counter() - t0, "classify": 0.0})
+                             {"integrate": time.perf_counter() - t0, "classify": 0.0}, k)
     t1 = time.perf_counter()
-    n = variant.journal.node
+    n = variant.journals[k].node
     fr = settings.speed_rpm / 60
     try:
         regime = classify(run[f"x{n}"], run[f"y{n}"], steps_per_rev, fr, *fn_ref)
@@ -311,9 +450,9 @@ def compute_state(
         components = named_components(spectrum, fr, *fn_ref)
     except RotorlibError as e:  # e.g. too few revolutions for the Poincaré test
         return ExplorerState(settings, variant, None, None, None, None, fn_ref, str(e),
-                             {"integrate": t1 - t0, "classify": time.perf_counter() - t1})
+                             {"integrate": t1 - t0, "classify": time.perf_counter() - t1}, k)
     return ExplorerState(settings, variant, run, regime, spectrum, components, fn_ref, None,
-                         {"integrate": t1 - t0, "classify": time.perf_counter() - t1})
+                         {"integrate": t1 - t0, "classify": time.perf_counter() - t1}, k)
 
 
 @dataclass
@@ -343,21 +482,43 @@ class CascadeState:
         return bool(self.sweep is not None and self.sweep.from_cache)
 
 
+def default_cascade_speeds(rotor: Rotor) -> tuple[float, ...]:
+    """The default cascade grid of a rotor: :data:`CASCADE_SPEEDS` for the paper's shape, otherwise its speed range
+    (:func:`rotorlib.parameters.speed_range`) in about 150 steps of 1, 2 or 5 x 10^k rev/min.
+
+    Examples
+    --------
+    >>> g = default_cascade_speeds(load_rotor("data/jeffcott_two_journals.toml"))
+    >>> g[0], g[-1], g[1] - g[0], len(g)
+    (200.0, 7200.0, 50.0, 141)
+    """
+    if is_paper_shape(_require(rotor)):
+        return CASCADE_SPEEDS
+    lo, hi, _ = speed_range(rotor)
+    raw = (hi - lo) / (len(CASCADE_SPEEDS) - 1)
+    decade = 10.0 ** math.floor(math.log10(raw))
+    step = min((m * decade for m in (1, 2, 5, 10)), key=lambda x: abs(math.log(x / raw)))  # the nearest
+    return tuple(float(v) for v in np.arange(lo, hi + step / 2, step))
+
+
 def compute_cascade(
     rotor: Rotor,
     settings: ExplorerSettings,
-    speeds_rpm: Sequence[float] = CASCADE_SPEEDS,
+    speeds_rpm: Sequence[float] | None = None,
     *,
     revolutions: int = 100,
     discard: int = 200,
     steps_per_rev: int = 128,
     model: str = "lmm",
     cache: bool = True,
+    film: int | str | None = None,
 ) -> CascadeState:
     """Sweep the configuration of ``settings`` over ``speeds_rpm`` (its speed is not used), recording the journal's y.
 
     :func:`rotorlib.sweep` with the variant's journal y only (the cascade's DOF: 16 MB on disk for the default grid
     instead of 95 MB for six DOFs), cached on disk, so returning to a configuration seen before costs a file read.
+    ``speeds_rpm`` defaults to :func:`default_cascade_speeds`; ``film`` is the film whose y is recorded (default the
+    first).
 
     Examples
     --------
@@ -368,10 +529,12 @@ def compute_cascade(
     (None, ('y5',), [True, True])
     """
     t0 = time.perf_counter()
+    k = _film(_require(rotor), film)
+    speeds_rpm = default_cascade_speeds(rotor) if speeds_rpm is None else speeds_rpm
     try:
         variant = settings.rotor(rotor)
         sw = sweep(variant, list(speeds_rpm), model=model, revolutions=revolutions, discard=discard,
-                   steps_per_rev=steps_per_rev, dofs=(f"y{variant.journal.node}",), cache=cache, progress=False)
+                   steps_per_rev=steps_per_rev, dofs=(f"y{variant.journals[k].node}",), cache=cache, progress=False)
     except RotorlibError as e:
         return CascadeState(settings.configuration, None, str(e), time.perf_counter() - t0)
     error = None if sw.ok.any() else f"every speed of the cascade failed, e.g. {next(iter(sw.errors.values()))}"
@@ -439,7 +602,7 @@ class ExplorerFigure:
                 # every point of the orbit, 0.3 s of an update
                 P.plot_waveform(run, f"y{n}", DISPLAY_REVOLUTIONS, self.axes["wave"], legend=None,
                                 title=f"Waveform of y{n}, last {DISPLAY_REVOLUTIONS} rev.; dots: once per rev.")
-                P.plot_orbit(run, n, None, self.axes["orbit"], clearance=state.settings.clearance, legend=None,
+                P.plot_orbit(run, n, None, self.axes["orbit"], clearance=state.clearance, legend=None,
                              start=False, title=f"Journal orbit (node {n}); dashed: clearance")
                 P.plot_poincare(run, n, None, self.axes["poincare"],
                                 title=f"Poincaré map, {run.q.shape[0] // run.steps_per_rev} revolutions")
@@ -489,7 +652,8 @@ class ExplorerFigure:
                 ax.text(0.5, 0.5, _wrap(f"Cascade not available: {error or 'no speed ran to the end'}", 80),
                         transform=ax.transAxes, ha="center", va="center", color="#b30000", fontsize=9)
                 return
-            P.plot_cascade_map(sweep_, ax=ax, title=f"Cascade of y{sweep_.journal_node}, this configuration "
+            dof = sweep_.dofs[0]  # the film's y, the one DOF a cascade records
+            P.plot_cascade_map(sweep_, dof=dof, ax=ax, title=f"Cascade of {dof}, this configuration "
                                f"({len(sweep_.speeds_rpm)} speeds); marker: this speed")
             mappables = [m for m in [*ax.images, *ax.collections] if getattr(m, "colorbar", None) is not None]
             self._colorbar = mappables[0].colorbar if mappables else None
@@ -560,7 +724,14 @@ def explorer_figure(state: ExplorerState, cascade: CascadeState | None) -> Explo
 
 
 class Explorer:
-    """Sliders for speed, disc unbalances, their phase, the journal's clearance and viscosity, and the figure.
+    """Sliders made from the rotor description (:func:`slider_names`) and the figure.
+
+    Sliders: the speed; every unbalance's magnitude (a multiple of the described one) and phase (for the paper's
+    shape, one oil film and two unbalances, the phase of disc 2 from disc 1, with buttons for the paper's two
+    loading conditions); every film's clearance (µm) and viscosity (mPa s). The ranges are those of
+    :mod:`rotorlib.parameters` (speed: the rotor's range; me 0-5 x; clearance 0.7-1.3 x; viscosity 0.5-1.5 x)
+    unless given here. ``sliders`` holds them by parameter name. For a rotor with several films the panels show
+    the orbit of ``film`` (default the first) and the cascade its y.
 
     Each slider acts on release (``continuous_update=False``). A speed change recomputes that one speed (about
     0.02 s of integration) and redraws the four one-speed panels; a change of the configuration (unbalance, phase,
@@ -574,21 +745,26 @@ class Explorer:
     rotor
         Base description (default ``data/rig.toml``); the sliders start at its values.
     speed_rpm
-        Start speed.
+        Start speed (default the rotor's, :func:`rotorlib.parameters.speed_range`: 5,000 rev/min for the rig).
     revolutions, discard, steps_per_rev, model
         Of every one-speed computation (:func:`compute_state`).
     cascade_speeds, cascade_revolutions
-        Grid and recorded revolutions of the cascade (same ``discard`` and ``steps_per_rev``).
+        Grid (default :func:`default_cascade_speeds`) and recorded revolutions of the cascade (same ``discard``
+        and ``steps_per_rev``).
     cache
         Use the sweep cache on disk for cascades.
     me_max_factor, clearance_range, viscosity_range
-        Slider ranges: unbalance 0 to ``me_max_factor`` times the description's, clearance and viscosity as
-        factors of the description's.
+        Slider ranges instead of :mod:`rotorlib.parameters`'s: unbalance 0 to ``me_max_factor`` times the
+        description's, clearance and viscosity as factors of the description's.
+    film
+        The film shown (index, label or ``"node<k>"``).
 
     Attributes
     ----------
     widget
         The whole UI (display it as a cell's last expression).
+    sliders
+        The slider widgets by parameter name (:func:`slider_names`).
     state, cascade
         The last :class:`ExplorerState` and :class:`CascadeState`.
     figure
@@ -598,104 +774,145 @@ class Explorer:
     def __init__(
         self,
         rotor: Rotor | None = None,
-        speed_rpm: float = DEFAULT_SPEED_RPM,
+        speed_rpm: float | None = None,
         *,
         revolutions: int = 100,
         discard: int = 200,
         steps_per_rev: int = 128,
         model: str = "lmm",
-        cascade_speeds: Sequence[float] = CASCADE_SPEEDS,
+        cascade_speeds: Sequence[float] | None = None,
         cascade_revolutions: int | None = None,
         cache: bool = True,
-        me_max_factor: float = 5.0,
-        clearance_range: tuple[float, float] = (0.7, 1.3),
-        viscosity_range: tuple[float, float] = (0.5, 1.5),
+        me_max_factor: float | None = None,
+        clearance_range: tuple[float, float] | None = None,
+        viscosity_range: tuple[float, float] | None = None,
         memory: int = 6,
+        film: int | str | None = None,
     ):
         import ipywidgets as w
 
         from . import paths
 
-        self.base = rotor if rotor is not None else load_rotor(paths.DATA / "rig.toml")
+        self.base = _require(rotor if rotor is not None else load_rotor(paths.DATA / "rig.toml"))
         self.defaults = ExplorerSettings.default(self.base, speed_rpm)
-        self._kw = {"revolutions": revolutions, "discard": discard, "steps_per_rev": steps_per_rev, "model": model}
+        self.film = _film(self.base, film)
+        self._kw = {"revolutions": revolutions, "discard": discard, "steps_per_rev": steps_per_rev, "model": model,
+                    "film": self.film}
         self._cascade_kw = {**self._kw, "revolutions": cascade_revolutions or revolutions, "cache": cache}
-        self._cascade_speeds = tuple(float(s) for s in cascade_speeds)
+        self._cascade_speeds = tuple(float(s) for s in (default_cascade_speeds(self.base) if cascade_speeds is None
+                                                        else cascade_speeds))
         self._memory: OrderedDict[tuple[float, ...], CascadeState] = OrderedDict()
         self._memory_size = int(memory)
         self.cascade_computations = 0  # how many cascades were swept or read from disk (not from memory)
         self.state: ExplorerState | None = None
         self.cascade: CascadeState | None = None
         self.figure = ExplorerFigure()
-        d = self.defaults
-        self._me0 = d.me
-        lo, hi = SPEED_RANGE
-        c_um, eta_mpas = round(d.clearance * 1e6), round(d.viscosity * 1e3)  # slider units: whole µm and mPa s
         common = {"continuous_update": False, "style": {"description_width": "150px"},
                   "layout": w.Layout(width="440px")}
-        self.sliders = {
-            "speed": w.IntSlider(value=round(d.speed_rpm), min=lo, max=hi, step=10,
-                                 description="Speed (rev/min)", **common),
-            "me1": w.FloatSlider(value=1.0, min=0.0, max=me_max_factor, step=0.05, readout_format=".2f",
-                                 description="Disc 1 unbalance (×)", **common),
-            "me2": w.FloatSlider(value=1.0, min=0.0, max=me_max_factor, step=0.05, readout_format=".2f",
-                                 description="Disc 2 unbalance (×)", **common),
-            "phase": w.IntSlider(value=round(d.phase_deg) % 360, min=0, max=360, step=5,
-                                 description="Phase disc 2 (deg)", **common),
-            "clearance": w.IntSlider(value=c_um, min=math.floor(c_um * clearance_range[0]),
-                                     max=math.ceil(c_um * clearance_range[1]), step=5,
-                                     description="Clearance c (µm)", **common),
-            "viscosity": w.IntSlider(value=eta_mpas, min=math.floor(eta_mpas * viscosity_range[0]),
-                                     max=math.ceil(eta_mpas * viscosity_range[1]), step=1,
-                                     description="Viscosity (mPa s)", **common),
-        }
+        factors = {"me": me_max_factor, "clearance": clearance_range, "viscosity": viscosity_range}
+        # slider value <-> SI value, per parameter name (the slider's units: whole rev/min, degrees, µm, mPa s, or
+        # a multiple of the described unbalance)
+        self._to_si: dict[str, Any] = {}
+        self._slider_value: dict[str, Any] = {}
+        self.sliders = {}
+        self._me_ref: dict[str, float] = {}  # reference magnitudes of the unbalances described as zero
+        defaults = {"speed": self.defaults.speed_rpm, **self.defaults.values(self.base)}
+        for name in slider_names(self.base):
+            self.sliders[name] = self._slider(w, name, defaults[name], factors, common)
+        paper = "phase_deg" in self.sliders
         self._lc_buttons = [w.Button(description="loading 1: phase 0", layout=w.Layout(width="170px")),
                             w.Button(description="loading 2: phase 180", layout=w.Layout(width="170px")),
                             w.Button(description="reset all sliders", layout=w.Layout(width="170px"))]
         self._lc_buttons[0].on_click(lambda _: self._set_phase(0))
         self._lc_buttons[1].on_click(lambda _: self._set_phase(180))
         self._lc_buttons[2].on_click(lambda _: self.reset())
+        d = self.defaults
+        reference = (f"the description's {d.me[0]:.4e} kg m" if paper else
+                     "each one's described magnitude (or, where that is zero, "
+                     f"{self._me_ref[next(iter(self._me_ref))]:.3g} kg m)" if self._me_ref else "")
         help_text = w.HTML(
-            f"<small>Unbalance as a multiple of the description's {d.me[0]:.4e} kg m. Sliders act on release. "
-            "A speed change takes a fraction of a second; a change of unbalance, phase, clearance or viscosity "
-            f"first recomputes the cascade ({len(self._cascade_speeds)} speeds): <b>a few seconds</b>, instant for "
-            "a configuration seen before.</small>", layout=w.Layout(width="440px"))
+            (f"<small>Unbalance as a multiple of {reference}. " if reference else "<small>")
+            + "Sliders act on release. A speed change takes a fraction of a second; a change of unbalance, phase, "
+            f"clearance or viscosity first recomputes the cascade ({len(self._cascade_speeds)} speeds): <b>a few "
+            "seconds</b>, instant for a configuration seen before."
+            + ("" if len(self.base.journals) == 1 else
+               f" Panels and cascade: {film_name(self.base, self.film)}.") + "</small>",
+            layout=w.Layout(width="440px"))
         self.status = w.HTML(layout=w.Layout(width="440px"))
         self.text = w.HTML(layout=w.Layout(width="320px"))
         width = self.figure.fig.get_figwidth() * self.figure.fig.dpi  # the PNG's width in pixels
         self.output = w.Output(layout=w.Layout(width=f"{width + 10:.0f}px"))
         self.sliders["speed"].observe(self._on_speed, names="value")
-        for k in ("me1", "me2", "phase", "clearance", "viscosity"):
-            self.sliders[k].observe(self._on_configuration, names="value")
-        s = self.sliders
+        for k in self.sliders:
+            if k != "speed":
+                self.sliders[k].observe(self._on_configuration, names="value")
+        film_keys = [k for k in self.sliders if k.split(".")[-1] in ("clearance", "viscosity")]
+        left = [self.sliders[k] for k in self.sliders if k not in film_keys]
+        if paper:
+            left.append(w.HBox(self._lc_buttons[:2]))
+        right = [*(self.sliders[k] for k in film_keys), self._lc_buttons[2], help_text, self.status]
         wrap = w.Layout(flex_flow="row wrap", align_items="flex-start")
-        left = w.VBox([s["speed"], s["me1"], s["me2"], s["phase"], w.HBox(self._lc_buttons[:2])])
-        right = w.VBox([s["clearance"], s["viscosity"], self._lc_buttons[2], help_text, self.status])
         # sliders on top, the figure below with the regime beside it (the text goes under it on a narrow screen)
-        self.widget = w.VBox([w.HBox([left, right], layout=wrap), w.HBox([self.output, self.text], layout=wrap)])
+        self.widget = w.VBox([w.HBox([w.VBox(left), w.VBox(right)], layout=wrap),
+                              w.HBox([self.output, self.text], layout=wrap)])
         self._refresh(configuration_changed=True)
+
+    def _slider(self, w: Any, name: str, value: float, factors: dict[str, Any], common: dict[str, Any]) -> Any:
+        """The slider of one parameter, with its conversions to and from SI units."""
+        p = parameter(self.base, name, "Explorer")
+        kind = p.key if p.kind == "film" else p.kind
+        if kind == "speed":
+            self._to_si[name], self._slider_value[name] = float, round
+            return w.IntSlider(value=round(value), min=round(p.low), max=round(p.high), step=10,
+                               description="Speed (rev/min)", **common)
+        if kind == "me":
+            ref = value if value > 0 else p.high / 5  # the parameter's range is 0 to 5 x its reference
+            if value <= 0:
+                self._me_ref[name] = ref
+            self._to_si[name] = lambda x, ref=ref: x * ref
+            self._slider_value[name] = lambda v, ref=ref: v / ref
+            top = factors["me"] if factors["me"] is not None else p.high / ref
+            return w.FloatSlider(value=value / ref, min=0.0, max=top, step=0.05, readout_format=".2f",
+                                 description=f"{self._where(p.index).capitalize()} unbalance (×)", **common)
+        if kind in ("phase_deg", "relative_phase"):
+            self._to_si[name], self._slider_value[name] = float, lambda v: round(v) % 360
+            where = self._where(1 if kind == "relative_phase" else p.index)
+            return w.IntSlider(value=round(value) % 360, min=0, max=360, step=5, description=f"Phase {where} (deg)",
+                               **common)
+        # a film: clearance in whole µm, viscosity in whole mPa s (divided, not multiplied, back to SI: 300 / 1e6
+        # is the float 0.0003 of the description, 300 * 1e-6 need not be)
+        scale = 1e6 if kind == "clearance" else 1e3
+        self._to_si[name] = lambda x, scale=scale: x / scale
+        self._slider_value[name] = lambda v, scale=scale: round(v * scale)
+        given = factors[kind]
+        lo, hi = (given[0] * value, given[1] * value) if given is not None else (p.low, p.high)
+        j = None if p.index is None else self.base.journals[p.index]
+        film = "" if j is None else f" {j.label or f'node{j.node}'}"
+        label = f"Clearance{film or ' c'} (µm)" if kind == "clearance" else f"Viscosity{film} (mPa s)"
+        v = round(value * scale)
+        return w.IntSlider(value=v, min=math.floor(lo * scale), max=math.ceil(hi * scale),
+                           step=5 if kind == "clearance" and v >= 100 else 1, description=label, **common)
+
+    def _where(self, i: int) -> str:
+        """What an unbalance is called on a slider: its point's label ("disc 1"), else "unbalance i"."""
+        u = self.base.unbalances[i]
+        labels = [pt.label for pt in self.base.points if pt.node == u.node and pt.label]
+        return labels[0] if labels else f"unbalance {i + 1}"
 
     # -- public
     @property
     def settings(self) -> ExplorerSettings:
         """The slider values as :class:`ExplorerSettings`."""
-        s = self.sliders
-        return ExplorerSettings(
-            float(s["speed"].value),
-            (s["me1"].value * self._me0[0], s["me2"].value * self._me0[1]),
-            float(s["phase"].value),
-            s["clearance"].value * 1e-6,
-            s["viscosity"].value * 1e-3,
-        )
+        values = {k: self._to_si[k](s.value) for k, s in self.sliders.items()}
+        return ExplorerSettings.from_values(self.base, values.pop("speed"), values)
 
     def reset(self) -> None:
         """All sliders back to the description's values (one recomputation)."""
         d = self.defaults
-        values = {"speed": round(d.speed_rpm), "me1": 1.0, "me2": 1.0, "phase": round(d.phase_deg) % 360,
-                  "clearance": round(d.clearance * 1e6), "viscosity": round(d.viscosity * 1e3)}
+        values = {"speed": d.speed_rpm, **d.values(self.base)}
         with self._held():
             for k, v in values.items():
-                self.sliders[k].value = v
+                self.sliders[k].value = self._slider_value[k](v)
         self._refresh(configuration_changed=True)
 
     def _ipython_display_(self) -> None:
@@ -705,7 +922,7 @@ class Explorer:
 
     # -- callbacks
     def _set_phase(self, deg: int) -> None:
-        self.sliders["phase"].value = deg
+        self.sliders["phase_deg"].value = deg
 
     def _on_speed(self, change: dict) -> None:
         if not self._hold:

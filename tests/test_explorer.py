@@ -74,10 +74,13 @@ def test_variant_is_the_loading_condition(rig):
     assert v.journal.diameter == rig.journal.diameter and v.journal.node == rig.journal.node
 
 
-def test_explorer_needs_a_journal_and_two_discs(rig):
-    with pytest.raises(InputError, match=r"explorer: .* has 0 unbalances and a journal bearing: allowed: a rotor "
-                                         r"with a journal bearing and two disc unbalances"):
-        ExplorerSettings.default(rig.replace(unbalances=()))
+def test_explorer_needs_an_oil_film(rig):
+    with pytest.raises(InputError, match=r"^explorer: Paper rig \(Table 1\) has no oil-film bearing: allowed: a rotor "
+                                         r"with at least one \(the explorer shows a journal's orbit\)$"):
+        ExplorerSettings.default(rig.replace(journals=()))
+    # no unbalance is a configuration like any other: speed and film sliders only
+    bare = ExplorerSettings.default(rig.replace(unbalances=()))
+    assert (bare.me, bare.phase_deg, bare.clearance) == ((), (), 0.3e-3)
     with pytest.raises(InputError, match="explorer: got str: allowed: a Rotor"):
         ExplorerSettings.default(rig).rotor("data/rig.toml")
 
@@ -241,11 +244,15 @@ def explorer(rig):
 def test_explorer_builds_its_widgets_and_renders_once(explorer):
     e = explorer
     s = e.sliders
-    assert set(s) == {"speed", "me1", "me2", "phase", "clearance", "viscosity"}
+    # keyed by parameter name (rotorlib.parameters); the labels are the rig's as before (the browser test finds
+    # the sliders by them)
+    assert list(s) == ["speed", "unbalance[1].me", "unbalance[2].me", "phase_deg", "clearance", "viscosity"]
+    assert [w.description for w in s.values()] == ["Speed (rev/min)", "Disc 1 unbalance (×)", "Disc 2 unbalance (×)",
+                                                   "Phase disc 2 (deg)", "Clearance c (µm)", "Viscosity (mPa s)"]
     assert all(w.continuous_update is False for w in s.values())
     assert (s["speed"].min, s["speed"].max, s["speed"].value) == (600, 16000, 3000)
-    assert (s["phase"].min, s["phase"].max, s["phase"].step) == (0, 360, 5)
-    assert (s["me1"].min, s["me1"].max, s["me1"].value) == (0.0, 5.0, 1.0)
+    assert (s["phase_deg"].min, s["phase_deg"].max, s["phase_deg"].step) == (0, 360, 5)
+    assert (s["unbalance[1].me"].min, s["unbalance[1].me"].max, s["unbalance[1].me"].value) == (0.0, 5.0, 1.0)
     assert s["clearance"].min <= 240 and s["clearance"].max >= 360 and s["clearance"].value == 300
     assert s["viscosity"].min <= 32 and s["viscosity"].max >= 48 and s["viscosity"].value == 40
     assert e.settings == ExplorerSettings.default(e.base, 3000.0)
