@@ -1,4 +1,9 @@
-"""Parameter atlas: regime maps over speed x unbalance phase x magnitude (x clearance x viscosity), on Dask.
+"""Parameter atlas: regime maps over speed x any parameters of the description (unbalances, films), on Dask.
+
+The axes are named as :mod:`rotorlib.parameters` names them: ``unbalance[1].me``, ``unbalance[2].phase_deg``,
+``journal[A].clearance``, ``journal[B].viscosity``, ``journal[A].length``..., and the rig's names, its aliases:
+``phase_deg`` (disc 2 from disc 1), ``me`` (every unbalance), ``clearance``, ``viscosity`` (every film). The speed
+is always the first axis (``speed_rpm``).
 
 A :class:`Study` is a grid of parameters cut into **chunks**: one chunk is a batched :func:`rotorlib.sweeps.sweep`
 over a slice of the speeds for one combination of the other parameters, reduced inside its task to a few numbers
@@ -59,7 +64,7 @@ import socket
 import tempfile
 import time
 import uuid
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -81,9 +86,10 @@ from .description import Rotor, rotor_from_plain
 from .errors import InputError, RotorlibError
 from .landmarks import involving, landmarks
 from .newmark import CONTACT_ECCENTRICITY, NewmarkScheme
+from .parameters import apply, film_name, parameter
 from .regimes import CATEGORIES, KINDS, Regime, RegimeRow
 from .signal import component_sort_key
-from .sweeps import MIN_REVOLUTIONS, Sweep, require_two_disc_rotor, sweep
+from .sweeps import MIN_REVOLUTIONS, Sweep, sweep
 
 __all__ = ["ENV_SCHEDULER", "RunReport", "Study", "local_cluster", "onsets", "regime_table"]
 
@@ -102,13 +108,8 @@ STATUS_MEANINGS = ("not-computed", "ok", "contact", "newton-failure", "non-finit
 STATUS_NOT_COMPUTED = -1
 FEATURE_SEP = ", "
 
-# grid axes after speed, in dataset order: (name, units, long name)
-_AXES = (
-    ("phase_deg", "degree", "phase of the unbalance of disc 2 (disc 1 at 0 degrees)"),
-    ("me", "kg m", "unbalance of each disc"),
-    ("clearance", "m", "journal bearing radial clearance"),
-    ("viscosity", "Pa s", "oil viscosity"),
-)
+# the keyword parameters of Study (rotorlib.parameters aliases), in dataset order before those of `axes`
+_KEYWORDS = ("phase_deg", "me", "clearance", "viscosity")
 
 
 # --------------------------------------------------------------------------------------------------------------
@@ -204,7 +205,7 @@ class Chunk:
 
     key: str
     index: tuple[int, ...]  # position on the varying axes (Study.dims[1:])
-    params: dict[str, float]  # phase_deg, me, clearance, viscosity of this chunk
+    params: dict[str, float]  # every grid parameter's value at this chunk, by name (Study.values' names)
     speeds: slice
 
 
@@ -245,6 +246,17 @@ class RunReport:
         return self.speed_steps / self.seconds if self.computed and self.seconds > 0 else float("nan")
 
 
+def _default(rotor: Rotor, name: str) -> Any:
+    """What a keyword parameter of :class:`Study` left at None stands for (None: not a parameter of the grid)."""
+    if name == "phase_deg":
+        return (0.0, 180.0) if len(rotor.unbalances) == 2 else None
+    if name == "me":
+        shared = {u.me for u in rotor.unbalances}
+    else:
+        shared = {getattr(j, name) for j in rotor.journals}
+    return shared.pop() if len(shared) == 1 else None
+
+
 def _values(name: str, v: Any, low: str) -> tuple[list[float], bool]:
     """A scalar fixes a parameter (scalar coordinate); a sequence makes it an axis. Returns (values, is_axis)."""
     is_axis = not isinstance(v, numbers.Real)
@@ -265,20 +277,29 @@ def _values(name: str, v: Any, low: str) -> tuple[list[float], bool]:
 
 
 class Study:
-    """A regime atlas of a rotor over speed x disc-2 phase x unbalance magnitude (x clearance x viscosity).
+    """A regime atlas of a rotor over speed x any of its parameters (:mod:`rotorlib.parameters`).
 
     Parameters
     ----------
     rotor
-        The description; it needs a journal bearing and exactly two unbalances (the discs). Every grid point uses
-        ``rotor.with_unbalance((me, me), (0.0, phase_deg))`` and, where given, ``with_journal(clearance=...,
-        viscosity=...)``: the paper's first loading condition is ``phase_deg = 0``, the second 180.
+        The description; it needs an oil-film bearing (the regime is that of a film's orbit). Every grid point is
+        :func:`rotorlib.parameters.apply` of its parameter values to it (the description's checks).
     speeds_rpm
-        Strictly increasing speeds (rev/min), each > 0.
+        Strictly increasing speeds (rev/min), each > 0 (or ``axes["speed"]``).
     phase_deg, me, clearance, viscosity
-        A sequence makes the parameter an axis of the atlas; a single number fixes it (a scalar coordinate of the
-        dataset). Defaults: phases 0 and 180 (the two loading conditions), the rotor's unbalance (both discs equal)
-        and its journal's clearance and viscosity.
+        The rig's parameters, by their alias names: the phase of the second unbalance from the first (a rotor with
+        two), every unbalance's magnitude, every film's clearance and viscosity. A sequence makes the parameter an
+        axis of the atlas; a single number fixes it (a scalar coordinate of the dataset). Defaults, unless a name
+        of ``axes`` sets the same value: phases 0 and 180 on a rotor with two unbalances (the paper's two loading
+        conditions), else none; the magnitude that every unbalance shares, the clearance and the viscosity that
+        every film shares (as scalar coordinates: nothing changes), else none (each keeps its own).
+    axes
+        More parameters by name (``{"journal[A].clearance": [40e-6, 50e-6], "unbalance[1].me": 2e-4}``), scalars
+        or sequences as above, in dataset order after the keyword ones; ``"speed"`` gives the speeds. Two names
+        that set one value (``me`` and ``unbalance[1].me``) are refused.
+    film
+        The film whose orbit is classified and whose y gives ``peak_to_peak`` (index, label or ``"node<k>"``);
+        default the first.
     revolutions, discard, steps_per_rev, model, gamma, contact_eccentricity
         As for :func:`rotorlib.sweeps.sweep` (``revolutions >= 16``).
     chunk_speeds
@@ -306,17 +327,26 @@ class Study:
     >>> ds.category.attrs["flag_meanings"]
     'none synchronous fn1 fn2 fn1+fn2 other'
     >>> tmp.cleanup()
+
+    Any rotor's parameters by name (no computation here: the grid and its chunks):
+
+    >>> j = Study(load_rotor("data/jeffcott_two_journals.toml"), [2000, 3000], axes={
+    ...     "journal[A].clearance": [40e-6, 50e-6], "unbalance[1].phase_deg": 90.0}, cache=False)
+    >>> j.dims, j.values["me"], j.values["unbalance[1].phase_deg"], len(j.chunks)
+    (('speed_rpm', 'journal[A].clearance'), [0.0002], [90.0], 2)
     """
 
     def __init__(
         self,
         rotor: Rotor,
-        speeds_rpm: Sequence[float] | np.ndarray,
-        phase_deg: float | Sequence[float] = (0.0, 180.0),
+        speeds_rpm: Sequence[float] | np.ndarray | None = None,
+        phase_deg: float | Sequence[float] | None = None,
         me: float | Sequence[float] | None = None,
         clearance: float | Sequence[float] | None = None,
         viscosity: float | Sequence[float] | None = None,
         *,
+        axes: Mapping[str, float | Sequence[float]] | None = None,
+        film: int | str | None = None,
         revolutions: int = 100,
         discard: int = 200,
         steps_per_rev: int = 128,
@@ -327,7 +357,23 @@ class Study:
         folder: str | Path | None = None,
         cache: bool = True,
     ):
-        require_two_disc_rotor(rotor, "Study")
+        if not isinstance(rotor, Rotor):
+            raise InputError(f"Study: got {type(rotor).__name__}: allowed: a Rotor (rotorlib.load_rotor)")
+        if not rotor.journals:
+            raise InputError(f"Study: {rotor.name} has no oil-film bearing: allowed: a rotor with at least one (the "
+                             "atlas classifies a film's orbit)")
+        if axes is None:
+            axes = {}
+        if not isinstance(axes, Mapping) or not all(isinstance(k, str) for k in axes):
+            raise InputError(f"Study: axes = {axes!r}: allowed: a mapping of parameter names to numbers or sequences")
+        axes = dict(axes)
+        if "speed" in axes:
+            if speeds_rpm is not None:
+                raise InputError("Study: speeds given twice (speeds_rpm and axes['speed']): allowed: one of them")
+            speeds_rpm = axes.pop("speed")
+        if speeds_rpm is None:
+            raise InputError("Study: no speeds: allowed: speeds_rpm (or axes['speed']), a strictly increasing "
+                             "sequence of speeds > 0 rev/min")
         speeds = np.asarray(list(speeds_rpm) if isinstance(speeds_rpm, range) else speeds_rpm, dtype=float)
         if speeds.ndim != 1 or speeds.size == 0 or not np.all(np.isfinite(speeds)) or np.any(speeds <= 0) \
                 or np.any(np.diff(speeds) <= 0):
@@ -341,29 +387,45 @@ class Study:
             raise InputError(f"Study: model = {model!r}: allowed: 'lmm' or 'fem'")
         NewmarkScheme(gamma)  # refuses a bad gamma here rather than in every task
         checks.contact_eccentricity(contact_eccentricity, "Study")
-        if me is None:
-            mes = {u.me for u in rotor.unbalances}
-            if len(mes) != 1:
-                raise InputError(f"Study: {rotor.name} has unequal disc unbalances {sorted(mes)}: allowed: give me")
-            me = mes.pop()
-        given = {"phase_deg": phase_deg, "me": me,
-                 "clearance": rotor.journal.clearance if clearance is None else clearance,
-                 "viscosity": rotor.journal.viscosity if viscosity is None else viscosity}
+        named = {n: parameter(rotor, n, "Study") for n in axes}
+        keywords = {"phase_deg": phase_deg, "me": me, "clearance": clearance, "viscosity": viscosity}
+        given: dict[str, Any] = {}
+        for name, v in keywords.items():
+            if name in axes:
+                raise InputError(f"Study: {name} given twice (as a keyword and in axes): allowed: one of them")
+            if v is None:  # the default, unless a name of `axes` sets the same value
+                v = _default(rotor, name)
+                if v is None or any(parameter(rotor, name, "Study").overlaps(p) for p in named.values()):
+                    continue
+            given[name] = v
+        given.update(axes)
+        params = {n: named.get(n) or parameter(rotor, n, "Study") for n in given}
+        names = list(params)
+        for i, a in enumerate(names):
+            for b in names[:i]:
+                if params[a].overlaps(params[b]):
+                    raise InputError(f"Study: parameters {b!r} and {a!r} set the same value of {rotor.name}: "
+                                     "allowed: one of them")
         self.rotor = rotor
         self.speeds_rpm = speeds
+        #: the parameters of the grid by name (rotorlib.parameters), in dataset order
+        self.parameters = params
         self.values: dict[str, list[float]] = {}
-        axes = []
-        for name, _, _ in _AXES:
-            vals, is_axis = _values(name, given[name], {"phase_deg": "any", "me": ">= 0"}.get(name, "> 0"))
+        grid_axes = []
+        for name, p in params.items():
+            low = {"phase_deg": "any", "relative_phase": "any", "me": ">= 0"}.get(p.kind, "> 0")
+            vals, is_axis = _values(name, given[name], low)
             self.values[name] = vals
             if is_axis:
-                axes.append(name)
+                grid_axes.append(name)
         #: dimension names of the dataset's variables: speed first, then the parameters given as sequences
-        self.dims: tuple[str, ...] = ("speed_rpm", *axes)
+        self.dims: tuple[str, ...] = ("speed_rpm", *grid_axes)
         self.settings = {"revolutions": int(revolutions), "discard": int(discard),
                          "steps_per_rev": int(steps_per_rev), "model": model, "gamma": float(gamma),
                          "contact_eccentricity": float(contact_eccentricity)}
-        self.dofs = (f"x{rotor.journal.node}", f"y{rotor.journal.node}")
+        self.film = 0 if film is None else rotor.journal_index(film)
+        node = rotor.journals[self.film].node
+        self.dofs = (f"x{node}", f"y{node}")
         n = speeds.size
         if chunk_speeds is None:
             pieces = math.ceil(n / CHUNK_SPEEDS)
@@ -377,12 +439,13 @@ class Study:
         self._specs: dict[str, dict[str, Any]] = {}
         self.chunks: list[Chunk] = []
         code = source_key(__name__)  # the sweep, the solver and the classifier: a chunk's numbers depend on them
-        for idx in itertools.product(*(range(len(self.values[a])) for a in axes)):
-            at = dict(zip(axes, idx, strict=True))
-            p = {name: self.values[name][at.get(name, 0)] for name, _, _ in _AXES}
-            variant = rotor.with_unbalance((p["me"], p["me"]), (0.0, p["phase_deg"]))
-            variant = variant.with_journal(clearance=p["clearance"], viscosity=p["viscosity"])
+        for idx in itertools.product(*(range(len(self.values[a])) for a in grid_axes)):
+            at = dict(zip(grid_axes, idx, strict=True))
+            p = {name: self.values[name][at.get(name, 0)] for name in names}
+            variant = apply(rotor, p, "Study")
             for sl in self._slices:
+                # the variant holds every value of the description, those of the grid's parameters included: the
+                # key covers every parameter, the speeds and the settings
                 spec = {"code": code, "rotor": variant.to_dict(),
                         "speeds_rpm": speeds[sl].tolist(), "dofs": list(self.dofs), **self.settings}
                 key = input_key(spec)
@@ -395,7 +458,7 @@ class Study:
         # whose keys hold the code, are recomputed
         self.key = input_key({"rotor": rotor.to_dict(), "speeds_rpm": speeds.tolist(), "dims": list(self.dims),
                               "values": self.values, "slices": [[sl.start, sl.stop] for sl in self._slices],
-                              **self.settings})
+                              **self.settings, **({"film": self.film} if self.film else {})})
         self.folder = Path(folder) if folder is not None else paths.CACHE / "atlas" / self.key[:16]
         # chunk files are read and written unless the study lives in the cache and the cache is off
         self._files = folder is not None or enabled(cache)
@@ -444,7 +507,7 @@ class Study:
     def _manifest(self) -> dict[str, Any]:
         return {"code": source_key(__name__), "study_key": self.key,
                 "rotor": self.rotor.to_dict(), "dims": list(self.dims), "speeds_rpm": self.speeds_rpm.tolist(),
-                "values": self.values, "settings": self.settings, "dofs": list(self.dofs),
+                "values": self.values, "settings": self.settings, "dofs": list(self.dofs), "film": self.film,
                 "chunk_speeds": self.chunk_speeds,
                 "chunks": [{"key": c.key, "index": list(c.index), "params": c.params,
                             "speeds": [c.speeds.start, c.speeds.stop]} for c in self.chunks]}
@@ -593,8 +656,9 @@ class Study:
     def dataset(self, partial: bool = False):
         """The atlas as one :class:`xarray.Dataset` assembled from the chunk files.
 
-        Dimensions are :attr:`dims` (``speed_rpm`` first, then ``phase_deg``, ``me``, ``clearance``,
-        ``viscosity``, those given as sequences); fixed parameters are scalar coordinates. Variables: ``category``
+        Dimensions are :attr:`dims` (``speed_rpm`` first, then the parameters given as sequences, named as given:
+        ``phase_deg``, ``me``, ``clearance``, ``viscosity``, then those of ``axes``); fixed parameters are scalar
+        coordinates; each has its units and long name (:mod:`rotorlib.parameters`). Variables: ``category``
         and ``kind`` (integer codes, legends in ``flag_values`` / ``flag_meanings``), ``period``, ``features``,
         ``sub_hz``, ``sub_amplitude``, ``fn1_hz``, ``fn2_hz``, ``peak_to_peak`` (journal y), ``status``,
         ``error``, ``newton_mean``. Every input is in the attributes.
@@ -663,18 +727,21 @@ class Study:
         }
         coords: dict[str, Any] = {"speed_rpm": ("speed_rpm", self.speeds_rpm, {"units": "rev/min",
                                                                                "long_name": "shaft speed"})}
-        for name, units, long in _AXES:
-            v = self.values[name]
-            coords[name] = ((name,), np.array(v), {"units": units, "long_name": long}) if name in dims else \
-                ((), v[0], {"units": units, "long_name": long})
+        for name, p in self.parameters.items():
+            v, meta = self.values[name], {"units": p.units, "long_name": p.long_name}
+            coords[name] = ((name,), np.array(v), meta) if name in dims else ((), v[0], meta)
+        film = self.rotor.journals[self.film]
         attrs = {
             "title": f"rotorlib regime atlas of {self.rotor.name}",
             "rotor_name": self.rotor.name,
             "rotor": json.dumps(self.rotor.to_dict()),
             "rotor_fingerprint": self.rotor.fingerprint(),
-            "unbalance_convention": "both discs me; disc 1 at phase 0, disc 2 at phase_deg "
-                                    "(paper: loading condition 1 = 0 deg, 2 = 180 deg)",
-            "journal_node": self.rotor.journal.node,
+            "parameters": "rotorlib.parameters names: " + ", ".join(self.parameters),
+            **({"unbalance_convention": "me: every unbalance; phase_deg: the angle of unbalance 2 from unbalance 1's "
+                                        "(paper: loading condition 1 = 0 deg, 2 = 180 deg)"}
+               if {"me", "phase_deg"} & set(self.parameters) else {}),
+            "film": film_name(self.rotor, self.film),
+            "journal_node": film.node,
             "fn1_ref_hz": float(fn_ref[0]),
             "fn2_ref_hz": float(fn_ref[1]),
             "code": source_key(__name__),

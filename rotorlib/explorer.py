@@ -890,7 +890,8 @@ class Explorer:
         film = "" if j is None else f" {j.label or f'node{j.node}'}"
         label = f"Clearance{film or ' c'} (µm)" if kind == "clearance" else f"Viscosity{film} (mPa s)"
         v = round(value * scale)
-        return w.IntSlider(value=v, min=math.floor(lo * scale), max=math.ceil(hi * scale),
+        # rounded first: 1.3 x 50 µm is 65.00000000000001 µm, whose ceiling would be 66
+        return w.IntSlider(value=v, min=math.floor(round(lo * scale, 6)), max=math.ceil(round(hi * scale, 6)),
                            step=5 if kind == "clearance" and v >= 100 else 1, description=label, **common)
 
     def _where(self, i: int) -> str:

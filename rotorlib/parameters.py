@@ -32,6 +32,7 @@ rotor has.
   at rest with every oil film replaced by a rigid support: the films only lower it, and the oil-whirl threshold of
   a flexible rotor on plain bearings lies near twice the first critical speed, inside the range), rounded out to
   100 rev/min. The described value is that critical speed (rounded to 10 rev/min); for the paper's shape, 5,000.
+  Where there is no bending mode, or the model cannot be built, the paper's range.
 * ``me``: 0 to 5 times the reference magnitude: the described one, or where that is zero the largest of the rotor,
   or where all are zero the ISO 1940 balance quality G 2.5 at the top speed (total mass x 2.5 mm/s / top angular
   speed).
@@ -44,6 +45,7 @@ Unknown names are refused with one line listing the names the rotor has.
 
 from __future__ import annotations
 
+import functools
 import math
 import numbers
 import re
@@ -54,7 +56,7 @@ from typing import Any
 import numpy as np
 
 from .description import Rotor
-from .errors import InputError
+from .errors import InputError, RotorlibError
 
 __all__ = ["PAPER_DEFAULT_SPEED_RPM", "PAPER_SPEED_RANGE", "Parameter", "aliases", "apply", "film_name",
            "is_paper_shape", "parameter", "parameters", "speed_range"]
@@ -197,6 +199,7 @@ def _first_critical_rpm(rotor: Rotor) -> float | None:
     return float(f[0]) * 60.0 if f.size else None
 
 
+@functools.lru_cache(maxsize=32)  # a study applies parameters to one base rotor at every grid point
 def speed_range(rotor: Rotor) -> tuple[float, float, float]:
     """``(low, high, start)`` speeds of a rotor (rev/min), by the module's rule.
 
@@ -210,7 +213,10 @@ def speed_range(rotor: Rotor) -> tuple[float, float, float]:
     """
     if is_paper_shape(rotor):
         return (*PAPER_SPEED_RANGE, PAPER_DEFAULT_SPEED_RPM)
-    n1 = _first_critical_rpm(rotor)
+    try:
+        n1 = _first_critical_rpm(rotor)
+    except RotorlibError:  # a model the rule cannot build (its damping needs stand-ins): the paper's range
+        n1 = None
     if n1 is None:  # no bending mode (a rigid rotor): the paper's range is as good a guess as any
         return (*PAPER_SPEED_RANGE, PAPER_DEFAULT_SPEED_RPM)
     low = max(100.0, float(math.floor(0.1 * n1 / 100) * 100))

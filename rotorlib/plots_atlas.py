@@ -51,7 +51,8 @@ AXIS_LABELS = {
     "clearance": "Journal clearance (m)",
     "viscosity": "Oil viscosity (Pa s)",
 }
-"""Axis label of each parameter axis of an atlas."""
+"""Axis label of the rig's parameter axes (the :mod:`rotorlib.parameters` aliases); any other axis is labelled by
+its parameter name and units (``journal[A].clearance (m)``)."""
 
 QUANTITY_LABELS = {
     "sub_hz": "Strongest subsynchronous line",
@@ -119,7 +120,7 @@ def _mesh_axes(ax: Axes, speeds: np.ndarray, yv: np.ndarray, y: str, y_label: st
     ax.set_xlim(*_edges(speeds)[[0, -1]])
     ax.set_ylim(*_edges(yv)[[0, -1]])
     ax.grid(False)
-    if y == "phase_deg" and yv.size > 1 and np.ptp(yv) >= 90:
+    if y.endswith("phase_deg") and yv.size > 1 and np.ptp(yv) >= 90:  # any unbalance's phase: 30-degree ticks
         ax.set_yticks(np.arange(np.ceil(yv.min() / 30) * 30, yv.max() + 1e-9, 30))
 
 
@@ -325,8 +326,8 @@ def plot_onsets(items: Mapping[str, Any], along: str, ax: Axes | None = None, *,
             handles.append(line)
     ax.set_xlabel(x_label)
     ax.set_ylabel("Speed (rev/min)")
-    if along == "phase_deg" and y_ref is None:
-        ax.set_xticks(np.arange(0, 181, 30))
+    if along.endswith("phase_deg") and y_ref is None:
+        ax.set_xticks(np.arange(0, max(180.0, float(np.max(x))) + 1, 30))
     _legend(ax, handles, legend)
     if title:
         ax.set_title(title)

@@ -81,7 +81,8 @@ def _assert_line_matches(line, s):
 # ------------------------------------------------------------------------------------------------ plain data
 def test_rotor_from_plain_round_trips(rig):
     variant = rig.with_unbalance((ME, 2 * ME), (0.0, 90.0)).with_journal(clearance=0.25e-3)
-    for r in (rig, variant, rig.replace(damping=None), rig.replace(journal=None)):
+    for r in (rig, variant, rig.replace(damping=None), rig.replace(journals=()),
+              rl.load_rotor("data/jeffcott_two_journals.toml")):
         back = rotor_from_plain(json.loads(json.dumps(r.to_dict())))  # tuples come back as lists from JSON
         assert back == r and back.fingerprint() == r.fingerprint()
     bad = rig.to_dict()
@@ -140,14 +141,19 @@ def test_bad_grid_is_refused(rig, kwargs, match):
         Study(rig, args.pop("speeds_rpm"), **args)
 
 
-def test_rotor_needs_a_journal_and_two_discs(rig):
-    with pytest.raises(InputError, match=r"Study: .* has 1 unbalances and a journal bearing: allowed: a rotor with a "
-                                         r"journal bearing and two disc unbalances"):
-        Study(rig.replace(unbalances=rig.unbalances[:1]), [1000.0], **TINY)
-    with pytest.raises(InputError, match="has 2 unbalances and no journal bearing"):
-        Study(rig.replace(journal=None), [1000.0], **TINY)
+def test_rotor_needs_an_oil_film(rig):
+    with pytest.raises(InputError, match=r"^Study: Paper rig \(Table 1\) has no oil-film bearing: allowed: a rotor "
+                                         r"with at least one \(the atlas classifies a film's orbit\)$"):
+        Study(rig.replace(journals=()), [1000.0], **TINY)
     with pytest.raises(InputError, match=r"Study: got LinearModel: allowed: a Rotor \(rotorlib.load_rotor\)"):
         Study(rl.build_model(rig, "lmm", "oil"), [1000.0], **TINY)
+    # one unbalance: no phase of disc 2 to default to, and asking for it names what the rotor has
+    one = Study(rig.replace(unbalances=rig.unbalances[:1]), [1000.0], **TINY)
+    assert one.dims == ("speed_rpm",) and list(one.values) == ["me", "clearance", "viscosity"]
+    with pytest.raises(InputError, match=r"^Study: parameter 'phase_deg' is not one of Paper rig \(Table 1\): "
+                                         r"allowed: speed, unbalance\[1\].me, .*, or the aliases me, clearance, "
+                                         r"viscosity, length$"):
+        Study(rig.replace(unbalances=rig.unbalances[:1]), [1000.0], phase_deg=[0.0, 90.0], **TINY)
 
 
 # ------------------------------------------------------------------------------ the 2-worker local cluster
