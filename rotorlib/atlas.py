@@ -392,20 +392,25 @@ class Study:
         given: dict[str, Any] = {}
         for name, v in keywords.items():
             if name in axes:
-                raise InputError(f"Study: {name} given twice (as a keyword and in axes): allowed: one of them")
+                if v is not None:
+                    raise InputError(f"Study: {name} given twice (as a keyword and in axes): allowed: one of them")
+                continue  # the axes' place in the dataset order
             if v is None:  # the default, unless a name of `axes` sets the same value
                 v = _default(rotor, name)
                 if v is None or any(parameter(rotor, name, "Study").overlaps(p) for p in named.values()):
                     continue
             given[name] = v
         given.update(axes)
-        params = {n: named.get(n) or parameter(rotor, n, "Study") for n in given}
-        names = list(params)
-        for i, a in enumerate(names):
-            for b in names[:i]:
-                if params[a].overlaps(params[b]):
+        # by canonical name (bearing[B].viscosity is journal[B].viscosity): the dataset's coordinate names
+        resolved = [(n, named.get(n) or parameter(rotor, n, "Study")) for n in given]
+        for i, (a, pa) in enumerate(resolved):
+            for b, pb in resolved[:i]:
+                if pa.overlaps(pb):
                     raise InputError(f"Study: parameters {b!r} and {a!r} set the same value of {rotor.name}: "
                                      "allowed: one of them")
+        params = {p.name: p for _, p in resolved}
+        given = {p.name: given[n] for n, p in resolved}
+        names = list(params)
         self.rotor = rotor
         self.speeds_rpm = speeds
         #: the parameters of the grid by name (rotorlib.parameters), in dataset order

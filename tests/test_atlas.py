@@ -156,6 +156,100 @@ def test_rotor_needs_an_oil_film(rig):
         Study(rig.replace(unbalances=rig.unbalances[:1]), [1000.0], phase_deg=[0.0, 90.0], **TINY)
 
 
+def _several_films_integrate() -> str | None:
+    """None once rotorlib.integrate runs a rotor with two oil films; else why not (the skip reason)."""
+    try:
+        rl.integrate(rl.load_rotor("data/jeffcott_two_journals.toml"), 2000.0, 16, 32, 0)
+    except InputError as e:
+        return f"rotorlib.integrate does not run two oil films yet (the lead's integration core): {e}"
+    return None
+
+
+def test_any_parameter_names_an_axis(tmp_path):
+    j = rl.load_rotor("data/jeffcott_two_journals.toml")
+    study = Study(j, axes={"speed": [2000.0, 3000.0], "journal[A].clearance": [40e-6, 50e-6],
+                           "bearing[B].viscosity": [0.02, 0.03], "unbalance[1].phase_deg": 90.0},
+                  film="B", **TINY, folder=tmp_path)
+    # the grid: speed, then the named axes in the order given; the shared magnitude is the keyword default, the
+    # shared clearance and viscosity are not (a named film's value is on the grid)
+    assert study.dims == ("speed_rpm", "journal[A].clearance", "journal[B].viscosity")
+    assert study.values == {"me": [2e-4], "journal[A].clearance": [40e-6, 50e-6],
+                            "journal[B].viscosity": [0.02, 0.03], "unbalance[1].phase_deg": [90.0]}
+    assert study.dofs == ("x3", "y3")  # film B's node
+    assert len(study.chunks) == 4 == len({c.key for c in study.chunks})
+    # each chunk integrates the description with exactly its parameter values
+    for c in study.chunks:
+        want = j.with_journal("A", clearance=c.params["journal[A].clearance"]).with_journal(
+            "B", viscosity=c.params["journal[B].viscosity"]).with_unbalance(2e-4, 90.0)
+        assert rotor_from_plain(study._specs[c.key]["rotor"]) == want
+    # every parameter is in the chunk keys: a fixed value changed by 1 degree shares no chunk
+    turned = Study(j, [2000.0, 3000.0], axes={"journal[A].clearance": [40e-6, 50e-6],
+                                              "journal[B].viscosity": [0.02, 0.03], "unbalance[1].phase_deg": 91.0},
+                   film="B", **TINY, cache=False)
+    assert not {c.key for c in turned.chunks} & {c.key for c in study.chunks}
+    # the dataset's coordinates are named by the parameters, with their units; nothing computed yet
+    ds = study.dataset(partial=True)
+    assert ds.category.dims == study.dims and (ds.status == -1).all()
+    assert ds["journal[A].clearance"].attrs["units"] == "m" and ds["journal[B].viscosity"].attrs["units"] == "Pa s"
+    assert float(ds["unbalance[1].phase_deg"]) == 90.0 and ds["unbalance[1].phase_deg"].attrs["units"] == "degree"
+    assert (ds.attrs["film"], ds.attrs["journal_node"]) == ("journal[B]", 3)
+    # names with brackets survive a netCDF file
+    back = xr.open_dataset(study.to_netcdf(tmp_path / "j.nc", partial=True))
+    assert back["journal[A].clearance"].values.tolist() == [40e-6, 50e-6]
+    back.close()
+
+
+def test_rig_aliases_are_their_parameters(rig):
+    """The rig's phase_deg is unbalance[2].phase_deg (disc 1 at 0): the same chunks, so one cache serves both."""
+    alias = Study(rig, SPEEDS, phase_deg=[0.0, 180.0], **TINY, cache=False)
+    named = Study(rig, SPEEDS, axes={"unbalance[2].phase_deg": [0.0, 180.0]}, **TINY, cache=False)
+    assert named.dims == ("speed_rpm", "unbalance[2].phase_deg")
+    assert list(named.values) == ["me", "clearance", "viscosity", "unbalance[2].phase_deg"]
+    assert [c.key for c in named.chunks] == [c.key for c in alias.chunks]
+    by_film = Study(rig, SPEEDS, axes={"journal[node5].viscosity": [0.04, 0.05]}, **TINY, cache=False)
+    by_alias = Study(rig, SPEEDS, viscosity=[0.04, 0.05], **TINY, cache=False)
+    assert [c.key for c in by_film.chunks] == [c.key for c in by_alias.chunks]
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"me": [ME, 2 * ME], "axes": {"unbalance[1].me": [ME]}},
+     r"Study: parameters 'me' and 'unbalance\[1\]\.me' set the same value of Paper rig"),
+    ({"axes": {"phase_deg": [0.0], "unbalance[1].phase_deg": [0.0]}},
+     r"parameters 'phase_deg' and 'unbalance\[1\]\.phase_deg' set the same value"),
+    ({"phase_deg": 0.0, "axes": {"phase_deg": [0.0, 90.0]}}, "phase_deg given twice"),
+    ({"axes": {"unbalance[3].me": [ME]}}, r"^Study: parameter 'unbalance\[3\]\.me' is not one of Paper rig \(Table "
+                                           r"1\): allowed: speed, unbalance\[1\]\.me, .*, or the aliases me, "
+                                           r"phase_deg, clearance, viscosity, length$"),
+    ({"axes": {"speed": [1000.0]}, "speeds_rpm": [1000.0]}, "speeds given twice"),
+    ({"speeds_rpm": None}, r"Study: no speeds: allowed: speeds_rpm \(or axes\['speed'\]\)"),
+    ({"axes": {"journal[node5].clearance": [0.0]}}, r"journal\[node5\]\.clearance holds 0\.0: allowed: finite "
+                                                     r"numbers > 0"),
+    ({"axes": [("me", ME)]}, "axes = .*: allowed: a mapping of parameter names"),
+    ({"film": "C"}, r"journal 'C': allowed: an index 0\.\.0"),
+    ({"axes": {"bearing[node5].viscosity": [0.04], "journal[node5].viscosity": [0.05]}},
+     r"parameters 'bearing\[node5\]\.viscosity' and 'journal\[node5\]\.viscosity' set the same value"),
+])
+def test_bad_named_axes_are_refused(rig, kwargs, match):
+    args = {"speeds_rpm": [1000.0, 2000.0], **TINY, **kwargs}
+    with pytest.raises(InputError, match=match) as err:
+        Study(rig, args.pop("speeds_rpm"), **args)
+    assert "\n" not in str(err.value)
+
+
+TWO_FILMS_PENDING = _several_films_integrate()
+
+
+@pytest.mark.skipif(TWO_FILMS_PENDING is not None, reason=str(TWO_FILMS_PENDING))
+def test_jeffcott_atlas_matches_direct_sweeps():
+    j = rl.load_rotor("data/jeffcott_two_journals.toml")
+    study = Study(j, SPEEDS, axes={"journal[A].clearance": [45e-6, 50e-6]}, film="B", **TINY, cache=False)
+    study.run(scheduler="synchronous")
+    ds = study.dataset()
+    for c in (45e-6, 50e-6):
+        s = sweep(j.with_journal("A", clearance=c), SPEEDS, dofs=("x3", "y3"), cache=False, progress=False, **TINY)
+        np.testing.assert_array_equal(ds.peak_to_peak.sel({"journal[A].clearance": c}).values, s.peak_to_peak())
+
+
 # ------------------------------------------------------------------------------ the 2-worker local cluster
 def test_local_cluster_atlas_matches_direct_sweeps_and_loading_conditions(rig, tmp_path, monkeypatch):
     monkeypatch.delenv(atlas.ENV_SCHEDULER, raising=False)

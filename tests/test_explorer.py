@@ -291,3 +291,106 @@ def test_explorer_shows_a_failed_speed_as_its_message(rig):
     assert "Update failed" not in e.status.value and "1 of its speeds failed" in e.status.value
     e.sliders["speed"].value = 6000
     assert e.state.ok and "Update failed" not in e.status.value
+
+
+# ------------------------------------------------------------------------------------------- any rotor
+@pytest.fixture(scope="module")
+def jeffcott():
+    from rotorlib import load_rotor
+
+    return load_rotor("data/jeffcott_two_journals.toml")
+
+
+def _several_films_integrate() -> str | None:
+    """None once rotorlib.integrate runs a rotor with two oil films; else why not (the skip reason)."""
+    from rotorlib import load_rotor
+
+    try:
+        integrate(load_rotor("data/jeffcott_two_journals.toml"), 2000.0, 16, 32, 0)
+    except InputError as e:
+        return f"rotorlib.integrate does not run two oil films yet (the lead's integration core): {e}"
+    return None
+
+
+TWO_FILMS_PENDING = _several_films_integrate()
+
+
+def test_jeffcott_settings_are_its_parameters(jeffcott):
+    s = ExplorerSettings.default(jeffcott)
+    assert s.speed_rpm == 2380.0  # its first critical speed on rigid supports (rotorlib.parameters.speed_range)
+    assert s.values(jeffcott) == {"unbalance[1].me": 2e-4, "unbalance[1].phase_deg": 0.0,
+                                  "journal[A].clearance": 50e-6, "journal[A].viscosity": 0.02,
+                                  "journal[B].clearance": 50e-6, "journal[B].viscosity": 0.02}
+    assert s.rotor(jeffcott) == jeffcott
+    assert ExplorerSettings.from_values(jeffcott, s.speed_rpm, s.values(jeffcott)) == s
+    v = replace(s, clearance=(50e-6, 60e-6), phase_deg=(90.0,)).rotor(jeffcott)
+    assert [j.clearance for j in v.journals] == [50e-6, 60e-6] and v.unbalances[0].phase_deg == 90.0
+    lines = compute_state(jeffcott, replace(s, viscosity=(0.02, -0.02)), **RUN)
+    assert not lines.ok and "with_journal: journal.viscosity = -0.02: allowed: a number > 0" in lines.error
+    text = lines.summary()
+    assert "  u1 = 2.000e-04 kg m at 0 deg" in text and "  journal[B]: c = 50 µm, η = -0.02 Pa s" in text
+    assert max(len(line) for line in text.splitlines() if "not computed" not in line) <= 46
+    with pytest.raises(InputError, match=r"^explorer: me = \(0\.0001, 0\.0002\): allowed: a tuple of 1 values "
+                                         r"\(one per unbalance\)$"):
+        replace(s, me=(1e-4, 2e-4)).rotor(jeffcott)
+
+
+def test_jeffcott_explorer_has_sliders_from_its_description(jeffcott):
+    pytest.importorskip("ipywidgets")
+    from rotorlib.explorer import Explorer
+
+    # built without integrating: until two films integrate the states carry the library's message
+    e = Explorer(jeffcott, cascade_speeds=[2000.0, 3000.0], cache=False, **RUN)
+    s = e.sliders
+    assert list(s) == ["speed", "unbalance[1].me", "unbalance[1].phase_deg", "journal[A].clearance",
+                       "journal[A].viscosity", "journal[B].clearance", "journal[B].viscosity"]
+    assert [w.description for w in s.values()] == ["Speed (rev/min)", "Disc unbalance (×)", "Phase disc (deg)",
+                                                   "Clearance A (µm)", "Viscosity A (mPa s)", "Clearance B (µm)",
+                                                   "Viscosity B (mPa s)"]
+    assert all(w.continuous_update is False for w in s.values())
+    # the parameter ranges (rotorlib.parameters): speed 0.1-3 x the rigid-support critical, me 0-5 x,
+    # clearance 0.7-1.3 x 50 µm, viscosity 0.5-1.5 x 20 mPa s
+    assert (s["speed"].min, s["speed"].max, s["speed"].value) == (200, 7200, 2380)
+    assert (s["unbalance[1].me"].min, s["unbalance[1].me"].max, s["unbalance[1].me"].value) == (0.0, 5.0, 1.0)
+    assert (s["unbalance[1].phase_deg"].min, s["unbalance[1].phase_deg"].max) == (0, 360)
+    assert (s["journal[B].clearance"].min, s["journal[B].clearance"].max, s["journal[B].clearance"].value) == \
+        (35, 65, 50)
+    assert (s["journal[A].viscosity"].min, s["journal[A].viscosity"].max, s["journal[A].viscosity"].value) == \
+        (10, 30, 20)
+    assert e.settings == e.defaults == ExplorerSettings.default(jeffcott)
+    # no loading-condition buttons: those are the paper's two discs
+    assert all(getattr(c, "description", "") not in ("loading 1: phase 0", "loading 2: phase 180")
+               for box in e.widget.children[0].children for c in box.children)
+    # a film's slider changes that film only, and is a new configuration
+    n = e.cascade_computations
+    s["journal[B].clearance"].value = 60
+    assert e.settings.clearance == (50e-6, 60e-6) and e.cascade_computations == n + 1
+    assert [j.clearance for j in e.settings.rotor(jeffcott).journals] == [50e-6, 60e-6]
+    s["unbalance[1].me"].value = 2.0
+    assert e.settings.me == (4e-4,)
+    e.reset()
+    assert e.settings == e.defaults
+    assert "Update failed" not in e.status.value  # a library message, if any, is shown, not an exception
+    # the film shown: by label
+    assert Explorer(jeffcott, film="B", cascade_speeds=[2000.0], cache=False, **RUN).film == 1
+
+
+def test_a_rotor_without_unbalance_has_speed_and_film_sliders(rig):
+    pytest.importorskip("ipywidgets")
+    from rotorlib.explorer import Explorer
+
+    e = Explorer(rig.replace(unbalances=()), 3000.0, cascade_speeds=GRID[:1], cache=False, **RUN)
+    assert list(e.sliders) == ["speed", "clearance", "viscosity"]
+    assert e.state.ok  # no unbalance: the journal sits at its static equilibrium
+
+
+@pytest.mark.skipif(TWO_FILMS_PENDING is not None, reason=str(TWO_FILMS_PENDING))
+def test_jeffcott_state_shows_the_chosen_film(jeffcott):
+    s = ExplorerSettings.default(jeffcott, 3000.0)
+    st = compute_state(jeffcott, s, film="B", **RUN)
+    assert st.ok, st.error
+    assert st.journal_node == 3 and st.run.dofs[:2] == ("x3", "y3")
+    run = integrate(jeffcott, 3000.0, RUN["revolutions"], RUN["steps_per_rev"], RUN["discard"], dofs=st.run.dofs)
+    np.testing.assert_array_equal(st.run.q, run.q)
+    c = compute_cascade(jeffcott, s, [2000.0, 3000.0], film="B", cache=False, **RUN)
+    assert c.sweep.dofs == ("y3",)

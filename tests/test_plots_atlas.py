@@ -116,3 +116,15 @@ def test_onset_curves_plot_the_onsets():
 def test_bad_input_is_refused(call, match):
     with pytest.raises(InputError, match=match):
         call(example_atlas())
+
+
+def test_any_parameter_axis_is_labelled_by_its_name_and_units():
+    # an atlas over a named parameter (rotorlib.parameters): the coordinate carries the name and units
+    ds = example_atlas().rename({"phase_deg": "unbalance[2].phase_deg"})
+    ds["unbalance[2].phase_deg"] = ds["unbalance[2].phase_deg"] * 2  # 0, 180, 360: a whole turn
+    ds["unbalance[2].phase_deg"].attrs["units"] = "degree"
+    ax = plot_category_map(ds, "unbalance[2].phase_deg").axes[0]
+    assert ax.get_ylabel() == "unbalance[2].phase_deg (degree)"
+    assert ax.get_yticks().tolist() == list(range(0, 361, 30))  # a phase: 30-degree ticks, as the rig's
+    ax = plot_onsets({"x": onsets(ds, "unbalance[2].phase_deg")}, "unbalance[2].phase_deg").axes[0]
+    assert ax.get_xlabel() == "unbalance[2].phase_deg (degree)" and ax.get_xticks().tolist()[-1] == 360
