@@ -2,8 +2,10 @@
 
 Three layers, kept apart so that the numbers are tested without widgets and the figure without a kernel:
 
-* **Numerics** (no matplotlib, no ipywidgets): :class:`ExplorerSettings` holds the slider values (speed, the
-  unbalance of each disc, the phase of disc 2 against disc 1, the journal's clearance and viscosity);
+* **Numerics** (no matplotlib, no ipywidgets): :class:`ExplorerSettings` holds the slider values, which are
+  parameters of the description named as :mod:`rotorlib.parameters` names them (:func:`slider_names`: the speed,
+  every unbalance's magnitude and phase, every film's clearance and viscosity; for the paper's rig, the unbalance
+  of each disc, the phase of disc 2 against disc 1, the journal's clearance and viscosity);
   :func:`compute_state` turns them into the rotor variant, integrates that one speed from its static equilibrium
   (:func:`rotorlib.integrate`, the paper's 200 discarded + 100 recorded revolutions at 128 steps per revolution),
   classifies the motion (:func:`rotorlib.regimes.classify`) and names the spectral lines of the journal's y
@@ -16,8 +18,9 @@ Three layers, kept apart so that the numbers are tested without widgets and the 
   marked) with the :mod:`rotorlib.plots` functions, and redraws them in place: a speed change redraws the four
   one-speed panels and moves the marker, only a configuration change redraws the cascade. :func:`explorer_figure`
   is the static view (the notebook's figure before the widgets).
-* **UI**: :class:`Explorer` wires ipywidgets sliders (``continuous_update=False``: an update on release) to the two
-  layers above. ipywidgets is imported inside it only, so the rest of rotorlib does not need it.
+* **UI**: :class:`Explorer` wires ipywidgets sliders (``continuous_update=False``: an update on release), made from
+  the description, to the two layers above. For a rotor with several oil films, the panels show one film's orbit
+  (``film``, default the first) and the cascade its y. ipywidgets is imported inside it only, so the rest of rotorlib does not need it.
 
 Failed speeds and configurations are shown, not hidden: the one-speed panels then hold the library's message and
 the cascade marks its failed speeds with crosses.

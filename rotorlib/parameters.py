@@ -199,7 +199,6 @@ def _first_critical_rpm(rotor: Rotor) -> float | None:
     return float(f[0]) * 60.0 if f.size else None
 
 
-@functools.lru_cache(maxsize=32)  # a study applies parameters to one base rotor at every grid point
 def speed_range(rotor: Rotor) -> tuple[float, float, float]:
     """``(low, high, start)`` speeds of a rotor (rev/min), by the module's rule.
 
@@ -211,6 +210,13 @@ def speed_range(rotor: Rotor) -> tuple[float, float, float]:
     >>> speed_range(load_rotor("data/jeffcott_two_journals.toml"))   # first critical on rigid supports: 2,380
     (200.0, 7200.0, 2380.0)
     """
+    if not isinstance(rotor, Rotor):
+        raise InputError(f"speed_range: got {type(rotor).__name__}: allowed: a Rotor (rotorlib.load_rotor)")
+    return _speed_range(rotor)
+
+
+@functools.lru_cache(maxsize=32)  # a study applies parameters to one base rotor at every grid point
+def _speed_range(rotor: Rotor) -> tuple[float, float, float]:
     if is_paper_shape(rotor):
         return (*PAPER_SPEED_RANGE, PAPER_DEFAULT_SPEED_RPM)
     try:
