@@ -20,7 +20,8 @@ Three layers, kept apart so that the numbers are tested without widgets and the 
   is the static view (the notebook's figure before the widgets).
 * **UI**: :class:`Explorer` wires ipywidgets sliders (``continuous_update=False``: an update on release), made from
   the description, to the two layers above. For a rotor with several oil films, the panels show one film's orbit
-  (``film``, default the first) and the cascade its y. ipywidgets is imported inside it only, so the rest of rotorlib does not need it.
+  (``film``, default the first) and the cascade its y. ipywidgets is imported inside it only, so the rest of
+  rotorlib does not need it.
 
 Failed speeds and configurations are shown, not hidden: the one-speed panels then hold the library's message and
 the cascade marks its failed speeds with crosses.
