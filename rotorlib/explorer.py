@@ -769,6 +769,8 @@ class Explorer:
         The whole UI (display it as a cell's last expression).
     sliders
         The slider widgets by parameter name (:func:`slider_names`).
+    film_choice
+        For a rotor with several films, the menu of the film shown (its value: the film's index); else None.
     state, cascade
         The last :class:`ExplorerState` and :class:`CascadeState`.
     figure
@@ -805,7 +807,7 @@ class Explorer:
         self._cascade_kw = {**self._kw, "revolutions": cascade_revolutions or revolutions, "cache": cache}
         self._cascade_speeds = tuple(float(s) for s in (default_cascade_speeds(self.base) if cascade_speeds is None
                                                         else cascade_speeds))
-        self._memory: OrderedDict[tuple[float, ...], CascadeState] = OrderedDict()
+        self._memory: OrderedDict[tuple[Any, ...], CascadeState] = OrderedDict()
         self._memory_size = int(memory)
         self.cascade_computations = 0  # how many cascades were swept or read from disk (not from memory)
         self.state: ExplorerState | None = None
@@ -831,16 +833,20 @@ class Explorer:
         self._lc_buttons[1].on_click(lambda _: self._set_phase(180))
         self._lc_buttons[2].on_click(lambda _: self.reset())
         d = self.defaults
-        reference = (f"the description's {d.me[0]:.4e} kg m" if paper else
-                     "each one's described magnitude (or, where that is zero, "
-                     f"{self._me_ref[next(iter(self._me_ref))]:.3g} kg m)" if self._me_ref else "")
+        if paper:
+            reference = f"the description's {d.me[0]:.4e} kg m"
+        elif self.base.unbalances:
+            zero = next(iter(self._me_ref.values()), None)  # a zero unbalance's slider: multiples of its reference
+            reference = "each one's described magnitude" + (f" (where that is zero, {zero:.3g} kg m)" if zero else "")
+        else:
+            reference = ""
         help_text = w.HTML(
             (f"<small>Unbalance as a multiple of {reference}. " if reference else "<small>")
             + "Sliders act on release. A speed change takes a fraction of a second; a change of unbalance, phase, "
             f"clearance or viscosity first recomputes the cascade ({len(self._cascade_speeds)} speeds): <b>a few "
             "seconds</b>, instant for a configuration seen before."
-            + ("" if len(self.base.journals) == 1 else
-               f" Panels and cascade: {film_name(self.base, self.film)}.") + "</small>",
+            + ("" if len(self.base.journals) == 1 else " The panels and the cascade show the film chosen above; "
+               "another film is another cascade.") + "</small>",
             layout=w.Layout(width="440px"))
         self.status = w.HTML(layout=w.Layout(width="440px"))
         self.text = w.HTML(layout=w.Layout(width="320px"))
@@ -854,7 +860,15 @@ class Explorer:
         left = [self.sliders[k] for k in self.sliders if k not in film_keys]
         if paper:
             left.append(w.HBox(self._lc_buttons[:2]))
-        right = [*(self.sliders[k] for k in film_keys), self._lc_buttons[2], help_text, self.status]
+        #: the film shown (a rotor with several oil films only)
+        self.film_choice = None
+        if len(self.base.journals) > 1:
+            options = [(film_name(self.base, i), i) for i in range(len(self.base.journals))]
+            self.film_choice = w.Dropdown(options=options, value=self.film, description="Film shown",
+                                          style=common["style"], layout=w.Layout(width="440px"))
+            self.film_choice.observe(self._on_film, names="value")
+        right = [*([self.film_choice] if self.film_choice else []), *(self.sliders[k] for k in film_keys),
+                 self._lc_buttons[2], help_text, self.status]
         wrap = w.Layout(flex_flow="row wrap", align_items="flex-start")
         # sliders on top, the figure below with the regime beside it (the text goes under it on a narrow screen)
         self.widget = w.VBox([w.HBox([w.VBox(left), w.VBox(right)], layout=wrap),
@@ -933,6 +947,11 @@ class Explorer:
         if not self._hold:
             self._refresh(configuration_changed=False)
 
+    def _on_film(self, change: dict) -> None:
+        self.film = int(change["new"])
+        self._kw["film"] = self._cascade_kw["film"] = self.film
+        self._refresh(configuration_changed=True)
+
     def _on_configuration(self, change: dict) -> None:
         if not self._hold:
             self._refresh(configuration_changed=True)
@@ -970,7 +989,7 @@ class Explorer:
             self.status.value = f"<span style='color:#b30000'>Update failed: {type(e).__name__}: {_esc(e)}</span>"
 
     def _update_cascade(self, settings: ExplorerSettings) -> None:
-        key = settings.configuration
+        key = (self.film, *settings.configuration)  # the cascade records the shown film's y
         if key in self._memory:
             self._memory.move_to_end(key)
             self.cascade = replace(self._memory[key], seconds=0.0)

@@ -358,6 +358,8 @@ def test_jeffcott_explorer_has_sliders_from_its_description(jeffcott):
     assert (s["journal[A].viscosity"].min, s["journal[A].viscosity"].max, s["journal[A].viscosity"].value) == \
         (10, 30, 20)
     assert e.settings == e.defaults == ExplorerSettings.default(jeffcott)
+    notes = [c.value for c in e.widget.children[0].children[1].children if isinstance(getattr(c, "value", 0), str)]
+    assert any("Unbalance as a multiple of each one's described magnitude." in n for n in notes)
     # no loading-condition buttons: those are the paper's two discs
     assert all(getattr(c, "description", "") not in ("loading 1: phase 0", "loading 2: phase 180")
                for box in e.widget.children[0].children for c in box.children)
@@ -371,8 +373,13 @@ def test_jeffcott_explorer_has_sliders_from_its_description(jeffcott):
     e.reset()
     assert e.settings == e.defaults
     assert "Update failed" not in e.status.value  # a library message, if any, is shown, not an exception
-    # the film shown: by label
-    assert Explorer(jeffcott, film="B", cascade_speeds=[2000.0], cache=False, **RUN).film == 1
+    # the film shown: by label, or from the menu (another film: another cascade, its y)
+    other = Explorer(jeffcott, film="B", cascade_speeds=[2000.0], cache=False, **RUN)
+    assert other.film == 1 and other.film_choice.value == 1 and other.state.film == 1
+    assert [label for label, _ in other.film_choice.options] == ["journal[A]", "journal[B]"]
+    n = other.cascade_computations
+    other.film_choice.value = 0
+    assert other.film == 0 and other.state.film == 0 and other.cascade_computations == n + 1
 
 
 def test_a_rotor_without_unbalance_has_speed_and_film_sliders(rig):
@@ -380,7 +387,7 @@ def test_a_rotor_without_unbalance_has_speed_and_film_sliders(rig):
     from rotorlib.explorer import Explorer
 
     e = Explorer(rig.replace(unbalances=()), 3000.0, cascade_speeds=GRID[:1], cache=False, **RUN)
-    assert list(e.sliders) == ["speed", "clearance", "viscosity"]
+    assert list(e.sliders) == ["speed", "clearance", "viscosity"] and e.film_choice is None
     assert e.state.ok  # no unbalance: the journal sits at its static equilibrium
 
 
