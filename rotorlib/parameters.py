@@ -253,10 +253,9 @@ def parameters(rotor: Rotor) -> dict[str, Parameter]:
         raise InputError(f"parameters: got {type(rotor).__name__}: allowed: a Rotor (rotorlib.load_rotor)")
     lo, hi, start = speed_range(rotor)
     out = {"speed": Parameter("speed", "rev/min", "shaft speed", start, lo, hi, "speed")}
-    ref = _me_reference(rotor, hi)
     for i, u in enumerate(rotor.unbalances):
         at = f"unbalance[{i + 1}]"
-        m = u.me if u.me > 0 else ref
+        m = u.me if u.me > 0 else _me_reference(rotor, hi)
         out[f"{at}.me"] = Parameter(f"{at}.me", "kg m", f"unbalance {i + 1} (node {u.node}) magnitude", u.me,
                                     0.0, 5 * m, "me", i)
         out[f"{at}.phase_deg"] = Parameter(f"{at}.phase_deg", "degree", f"unbalance {i + 1} (node {u.node}) angle",
@@ -271,6 +270,7 @@ def parameters(rotor: Rotor) -> dict[str, Parameter]:
     return out
 
 
+@functools.lru_cache(maxsize=32)  # the G 2.5 fallback builds the model
 def _me_reference(rotor: Rotor, top_rpm: float) -> float:
     """The magnitude a zero unbalance's range is made from: the largest of the rotor, else G 2.5 at the top speed."""
     mes = [u.me for u in rotor.unbalances if u.me > 0]

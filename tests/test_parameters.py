@@ -162,3 +162,14 @@ def test_grid_spans_the_range(rig, jeffcott):
     assert parameter(rig, "unbalance[2].phase_deg").grid(4) == [0.0, 90.0, 180.0, 270.0]  # 360 is 0
     with pytest.raises(InputError, match=r"Parameter\.grid: n = 0: allowed: a whole number >= 1"):
         c.grid(0)
+
+
+def test_a_zero_unbalance_ranges_from_the_others_or_the_balance_grade(rig, jeffcott):
+    half = rig.with_unbalance((0.0, 1.1838e-4), (0.0, 0.0))
+    assert parameter(half, "unbalance[1].me").high == 5 * 1.1838e-4  # the largest of the rotor
+    none = jeffcott.with_unbalance(0.0, 0.0)
+    # ISO 1940 G 2.5 at the top speed (7,200 rev/min): 54 kg x 2.5 mm/s / 754 rad/s, the Jeffcott's total mass
+    # (point masses, massless shaft) read off the description
+    mass = sum(p.mass for p in jeffcott.points)
+    ref = mass * 2.5e-3 / (7200 * math.pi / 30)
+    assert parameter(none, "unbalance[1].me").high == pytest.approx(5 * ref, rel=1e-12)
