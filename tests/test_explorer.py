@@ -301,20 +301,6 @@ def jeffcott():
     return load_rotor("data/jeffcott_two_journals.toml")
 
 
-def _several_films_integrate() -> str | None:
-    """None once rotorlib.integrate runs a rotor with two oil films; else why not (the skip reason)."""
-    from rotorlib import load_rotor
-
-    try:
-        integrate(load_rotor("data/jeffcott_two_journals.toml"), 2000.0, 16, 32, 0)
-    except InputError as e:
-        return f"rotorlib.integrate does not run two oil films yet (the lead's integration core): {e}"
-    return None
-
-
-TWO_FILMS_PENDING = _several_films_integrate()
-
-
 def test_jeffcott_settings_are_its_parameters(jeffcott):
     s = ExplorerSettings.default(jeffcott)
     assert s.speed_rpm == 2380.0  # its first critical speed on rigid supports (rotorlib.parameters.speed_range)
@@ -391,7 +377,6 @@ def test_a_rotor_without_unbalance_has_speed_and_film_sliders(rig):
     assert e.state.ok  # no unbalance: the journal sits at its static equilibrium
 
 
-@pytest.mark.skipif(TWO_FILMS_PENDING is not None, reason=str(TWO_FILMS_PENDING))
 def test_jeffcott_state_shows_the_chosen_film(jeffcott):
     s = ExplorerSettings.default(jeffcott, 3000.0)
     st = compute_state(jeffcott, s, film="B", **RUN)
