@@ -68,13 +68,16 @@ KINDS = ("period-1", "period-n", "quasi-periodic", "chaotic")
 CATEGORIES = ("synchronous", "fn1", "fn2", "fn1+fn2", "other")
 """The paper's categories (references at rest); naming by modes adds ``"decaying"`` and mode labels."""
 
-DECAY_FRACTION = 0.8
+DECAY_FRACTION = 0.95
 """A non-synchronous line whose amplitude over the second half of the record is below this fraction of that over
-the first half (a growth rate below ``ln(0.8) / T_half``: -0.23 1/s for 100 revolutions at 3,000 rev/min) is a
-decaying transient. The rig's sustained whirl and whip lines keep 0.96 to 1.8 of it (loading conditions 1 and 2,
-200 rev/min grid, 200 + 100 revolutions: quasi-periodic and chaotic whip fluctuate by a few per cent), while its
-second-mode lines of the second loading condition at 12,000-13,000 rev/min keep 0.46-0.70: they are still dying
-away (tests/test_any_rotor_sweeps.py)."""
+the first half (a growth rate below ``ln(0.95) / T_half``: -0.06 1/s for 100 revolutions at 3,000 rev/min) is a
+decaying transient. Sustained lines measure above it: the Jeffcott rotor's whirl limit cycles (data/
+jeffcott_two_journals.toml, 4,350-5,000 rev/min every 50, 200 + 100 revolutions) keep 0.987-1.82 of it, the rig's
+whirl and whip (loading conditions 1 and 2, 200 rev/min grid) 0.96-1.8 (quasi-periodic and chaotic whip fluctuate
+by a few per cent). Transients measure below: the Jeffcott's at 4,150-4,300 rev/min, just under its linear
+threshold (4,321 rev/min), keep 0.34-0.90 (rates -1.5 to -0.15 1/s, tending to 0 at the threshold as the linear
+growth rate does), the rig's second-mode lines of the second loading condition at 12,000-13,000 rev/min 0.46-0.70
+(tests/test_any_rotor_sweeps.py)."""
 
 _MODE = r"mode \d+ (?:FW|BW|--)"
 _MODE_CATEGORY = re.compile(rf"{_MODE}(?:\+{_MODE})?")

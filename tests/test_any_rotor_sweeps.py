@@ -290,3 +290,55 @@ def test_bad_references_are_refused_in_one_line():
         with pytest.raises(InputError, match=text) as e:
             call()
         assert "\n" not in str(e.value)
+
+
+@pytest.fixture(scope="module")
+def jeffcott_sweep():
+    """The issue's Jeffcott rotor swept at 50 rev/min steps across its linear threshold (4,321 rev/min), from the
+    static equilibrium, 200 discarded + 100 recorded revolutions, both films nonlinear (the default DOFs: every
+    film's x and y, then the disc's)."""
+    rotor = load_rotor("data/jeffcott_two_journals.toml")
+    speeds = np.arange(4000.0, 4601.0, 50.0)
+    return rotor, sweep(rotor, speeds, discard=200, revolutions=100, cache=False, progress=False)
+
+
+def test_jeffcott_sweep_onset_agrees_with_its_linear_threshold(jeffcott_sweep):
+    # The issue's acceptance: the linear threshold (both films linearised at each speed's equilibrium) and the
+    # transient onset of a sweep in 50 rev/min steps agree within 3 %. Measured: threshold 4,320.9 rev/min; the
+    # first speed the sweep names whirl (a mode's line, not decaying) 4,350, +0.7 %; the measured growth rate of
+    # the whirl line crosses zero between 4,300 (-0.15 1/s) and 4,350 (+0.24 1/s), at 4,319 by linear
+    # interpolation: -0.05 %. Below it the line decays and is named so, its rate tending to zero at the threshold
+    # as the linear growth rate does (-1.5, -1.1, -0.6, -0.15 1/s at 4,150-4,300).
+    from rotorlib.growth import crossings
+    from rotorlib.stability import threshold_speed
+
+    rotor, sw = jeffcott_sweep
+    th = threshold_speed(rotor, (1000.0, 10000.0))
+    assert th.speed_rpm == pytest.approx(4320.9, abs=0.5)
+    assert sw.ok.all(), sw.errors
+    regimes = sw.regimes(node=1)
+    whirl = [s for s, r in zip(sw.speeds_rpm, regimes, strict=True)
+             if r is not None and r.category.startswith("mode") and not r.decaying]
+    first = whirl[0]
+    assert abs(first - th.speed_rpm) / th.speed_rpm < 0.03
+    assert all(s in whirl for s in sw.speeds_rpm if s > first)  # it stays whirling above the onset
+    below = [r for s, r in zip(sw.speeds_rpm, regimes, strict=True) if 4100 < s < th.speed_rpm]
+    assert below and all(r.category == "decaying" and r.growth_rate < 0 for r in below)
+    rates = [r.growth_rate for s, r in zip(sw.speeds_rpm, regimes, strict=True) if 4100 < s < 4450]
+    cross = crossings([s for s in sw.speeds_rpm if 4100 < s < 4450], rates, "up")
+    assert len(cross) == 1 and abs(cross[0] - th.speed_rpm) / th.speed_rpm < 0.005  # measured 0.05 %
+
+
+def test_jeffcott_whirl_is_the_threshold_mode_and_both_journals_move_alike(jeffcott_sweep):
+    # Above the threshold the whirl line sits at the frequency of the mode that crossed zero (36.9 Hz at the
+    # threshold, forward; within 5 %: the limit cycle's frequency moves with its amplitude), and the symmetric
+    # rotor's two journals have the same regime.
+    from rotorlib.stability import threshold_speed
+
+    rotor, sw = jeffcott_sweep
+    th = threshold_speed(rotor, (1000.0, 10000.0))
+    i = sw.index(4350.0)
+    a, b = sw.regimes(node=1)[i], sw.regimes(node=3)[i]
+    assert a.category == b.category and a.category.endswith("FW")
+    assert a.sub_hz == pytest.approx(th.whirl_hz, rel=0.05)
+    assert a.sub_hz == pytest.approx(b.sub_hz, rel=1e-6)
