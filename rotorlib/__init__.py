@@ -4,8 +4,10 @@ The public API (kept stable for notebooks, scripts and users):
 
 - :func:`load_rotor` reads a rotor description (TOML, ``data/README.md``);
 - :func:`build_model` assembles the lumped-mass (``"lmm"``) or Timoshenko FEM (``"fem"``) matrices;
-- :func:`modal` and :func:`campbell` give natural frequencies, whirl senses, mode shapes and critical speeds;
-- :func:`capone_force` is the oil-film force, :func:`static_equilibrium` where the journal sits;
+- :func:`modal` and :func:`campbell` give natural frequencies, whirl senses, mode shapes and critical speeds,
+  :func:`damped_critical_speeds` the speeds where a forward mode meets the running speed;
+- :func:`capone_force` is the paper's oil-film force (:mod:`rotorlib.bearings` holds the film models),
+  :func:`static_equilibrium` where every journal sits, :func:`threshold_speed` where the rotor turns unstable;
 - :func:`integrate` runs one speed in time (Newmark), :func:`sweep` many speeds at once (cached), and
   :func:`format_regime_table` prints a sweep's regimes in the form of the paper's Table 5.
 """
@@ -13,10 +15,11 @@ The public API (kept stable for notebooks, scripts and users):
 from .bearings.short import capone_force, capone_jacobian
 from .description import Rotor, load_rotor, rotor_from_dict
 from .errors import ContactError, DivergenceError, InputError, RotorFileError, RotorlibError
-from .modal import CampbellResult, ModalResult, campbell, modal
+from .modal import CampbellResult, ModalResult, campbell, damped_critical_speeds, modal
 from .model import LinearModel, build_model, rayleigh_coefficients
 from .newmark import integrate
 from .regimes import format_regime_table
+from .stability import threshold_speed
 from .statics import static_equilibrium
 from .sweeps import Sweep, loading_condition, sweep
 
@@ -35,6 +38,7 @@ __all__ = [
     "campbell",
     "capone_force",
     "capone_jacobian",
+    "damped_critical_speeds",
     "format_regime_table",
     "integrate",
     "load_rotor",
@@ -44,4 +48,5 @@ __all__ = [
     "rotor_from_dict",
     "static_equilibrium",
     "sweep",
+    "threshold_speed",
 ]
