@@ -9,7 +9,10 @@ Three layers, kept apart so that the numbers are tested without widgets and the 
   :func:`compute_state` turns them into the rotor variant, integrates that one speed from its static equilibrium
   (:func:`rotorlib.integrate`, the paper's 200 discarded + 100 recorded revolutions at 128 steps per revolution),
   classifies the motion (:func:`rotorlib.regimes.classify`) and names the spectral lines of the journal's y
-  (:func:`rotorlib.signal.named_components`), returning an :class:`ExplorerState`; :func:`compute_cascade` sweeps
+  (:func:`rotorlib.signal.named_components`), returning an :class:`ExplorerState`. Lines are named by the
+  references a sweep of that rotor would use (:meth:`rotorlib.sweeps.Sweep.regimes`, ``references="auto"``): the
+  paper's fn1 and fn2 at rest for one oil film with its spring stand-in (the rig), the rotor's own modes at this
+  speed, every film linearised there, otherwise (``"mode 1 FW"``...); :func:`compute_cascade` sweeps
   the same configuration on a coarse speed grid (:func:`rotorlib.sweep`, cached on disk). A library error (a
   journal that reaches the bearing wall, a divergence, a slider value the rotor description refuses) is kept in
   the result as its one-line message; neither function raises for it.
@@ -54,9 +57,9 @@ from .parameters import (
     parameter,
     speed_range,
 )
-from .regimes import Regime, classify
-from .signal import Components, Spectrum, amplitude_spectrum, named_components
-from .sweeps import Sweep, reference_frequencies, sweep
+from .regimes import ModeLine, Regime, classify
+from .signal import Components, Spectrum, amplitude_spectrum, find_peaks, name_peaks, named_components
+from .sweeps import Sweep, mode_references, reference_frequencies, sweep
 
 if TYPE_CHECKING:  # the numerics never import matplotlib
     from matplotlib.figure import Figure
@@ -292,15 +295,21 @@ class ExplorerState:
         Amplitude spectrum of the journal's y (the paper's point 5, drawn in the spectrum panel).
     components : Components or None
         Its named lines (``fr``, ``fn1``, ``fr-fn1``, ...).
-    fn_ref_hz : tuple of float
-        fn1 and fn2 of the variant at rest with the journal as its spring: the references for naming lines.
+    fn_ref_hz : tuple of float or None
+        fn1 and fn2 of the variant at rest with the journal as its spring, the references for naming lines, for a
+        rotor named so (one oil film with its spring stand-in, the rig); None for one named by its modes.
     error : str or None
         The library's one-line message when the speed could not be computed (contact, divergence, refused value).
     film : int
         Index in ``rotor.journals`` of the film whose orbit the state classifies and the panels show.
     seconds : dict
-        Wall time of the steps: ``integrate`` (variant, model, static equilibrium, time integration, fn1/fn2) and
-        ``classify`` (regime, spectrum, names).
+        Wall time of the steps: ``integrate`` (variant, model, static equilibrium, time integration, references)
+        and ``classify`` (regime, spectrum, names).
+    modes : tuple of ModeLine or None
+        For a rotor named by its modes: the variant's modes at this speed, every film linearised at its static
+        equilibrium (:func:`rotorlib.sweeps.mode_references`), the references for naming lines; the ``fn1`` and
+        ``fn2`` of the components are then the lines of the modes :attr:`Regime.mode_labels` names. None for
+        the paper's references.
     """
 
     settings: ExplorerSettings
@@ -313,6 +322,7 @@ class ExplorerState:
     error: str | None
     seconds: dict[str, float] = field(default_factory=dict)
     film: int = 0
+    modes: tuple[ModeLine, ...] | None = None
 
     @property
     def ok(self) -> bool:
@@ -358,22 +368,34 @@ class ExplorerState:
         if self.ok:
             r = self.regime
             kind = f"period-{r.period}" if r.kind == "period-n" else r.kind
-            lines.append(f"Regime: {kind}, category {r.category}")
+            line = f"Regime: {kind}, category {r.category}"
+            # a category by modes may be long ("mode 1 FW+mode 2 FW"): on its own line then
+            lines += [line] if len(line) <= 46 else [f"Regime: {kind},", f"  category {r.category}"]
             if r.sub_hz is not None:
                 lines.append(f"  sub-synchronous line {r.sub_hz:.3g} Hz = {r.sub_ratio:.2f} fr")
             named = [p for p in self.components.peaks if p.name is not None][:max_components]
             lines.append(f"Named components of y{self.journal_node}, strongest first:")
             lines += [f"  {p.name:<10s} {p.freq_hz:7.3g} Hz {p.amplitude * 1e6:7.3g} µm" for p in named]
             e = self.max_eccentricity
-            which = "" if len(self.rotor.journals) == 1 else f" {film_name(self.rotor, self.film)}"
-            lines.append(f"Journal{which}: eccentricity ratio up to {e:.2f},")
+            which = "Journal" if len(self.rotor.journals) == 1 else film_name(self.rotor, self.film)
+            lines.append(f"{which}: eccentricity ratio up to {e:.2f},")
             lines.append(f"  thinnest film {(1 - e) * self.clearance * 1e6:.3g} µm")
         else:
             lines.append(f"Regime: {self.regime_line()}")
         lines += ["Configuration:", *(f"  {t}" for t in s._lines())]
         if self.fn_ref_hz is not None:
             lines.append(f"References: fn1 = {self.fn_ref_hz[0]:.3g} Hz, fn2 = {self.fn_ref_hz[1]:.3g} Hz")
+        elif self.modes is not None:
+            lines += self._mode_lines()
         return "\n".join(lines)
+
+    def _mode_lines(self, shown: int = 4) -> list[str]:
+        """The modes at this speed (the lowest ``shown``) and the ones the fn1, fn2 lines belong to."""
+        lines = ["Modes at this speed (Hz, growth 1/s):"]
+        lines += [f"  {m.label:<10s} {m.freq_hz:7.3g} Hz {m.real:+8.3g}" for m in self.modes[:shown]]
+        labels = self.regime.mode_labels if self.ok and self.regime.mode_labels else ()
+        lines += [f"  {k}: line of {lab}" for k, lab in zip(("fn1", "fn2"), labels, strict=False) if lab]
+        return lines
 
 
 def _journal_dofs(rotor: Rotor, film: int) -> tuple[str, ...]:
@@ -403,7 +425,10 @@ def compute_state(
     The same steps as a sweep takes for one of its speeds (:func:`rotorlib.sweep` and
     :meth:`~rotorlib.sweeps.Sweep.regimes`): the variant (:meth:`ExplorerSettings.rotor`) from its static
     equilibrium at this speed, ``discard`` revolutions of transient, ``revolutions`` recorded; the regime of the
-    journal orbit with the variant's fn1 and fn2 as references; the named lines of the journal's y spectrum.
+    journal orbit with the references a sweep's ``references="auto"`` rule picks (:mod:`rotorlib.sweeps`): the
+    variant's fn1 and fn2 at rest for one oil film with its spring stand-in (the rig), else the variant's modes at
+    this speed (:func:`rotorlib.sweeps.mode_references`, ``"mode 1 FW"``...); the named lines of the journal's y
+    spectrum (by the modes: ``fn1``, ``fn2`` are the lines of the modes the regime names).
 
     Parameters
     ----------
@@ -433,30 +458,64 @@ def compute_state(
     >>> bad = compute_state(base, replace(ExplorerSettings.default(base), viscosity=-0.04))
     >>> bad.ok, bad.run is None, bad.error  # doctest: +ELLIPSIS
     (False, True, 'Paper rig (Table 1): with_journal: journal.viscosity = -0.04: allowed: a number > 0...')
+
+    A rotor with two films is named by its modes at the speed (above its linear threshold, about 4,320 rev/min,
+    its first forward mode grows):
+
+    >>> j = load_rotor("data/jeffcott_two_journals.toml")
+    >>> st = compute_state(j, ExplorerSettings.default(j, 5000), revolutions=30, discard=20, steps_per_rev=64)
+    >>> st.fn_ref_hz, [m.label for m in st.modes[:3]]
+    (None, ['mode 1 FW', 'mode 1 BW', 'mode 2 FW'])
     """
     t0 = time.perf_counter()
     variant = None
     k = _film(_require(rotor), film)
+    fn_ref = modes = None
     try:
         variant = settings.rotor(rotor)
         run = integrate(variant, settings.speed_rpm, revolutions, steps_per_rev, discard,
                         dofs=_journal_dofs(variant, k), model=model)
-        fn_ref = reference_frequencies(variant, model)
+        if _named_at_rest(variant):
+            fn_ref = reference_frequencies(variant, model)
+        else:  # one speed: computed here rather than read from (and written to) the disk cache
+            modes = tuple(mode_references(variant, [settings.speed_rpm], model, cache=False).at(0))
     except RotorlibError as e:
         return ExplorerState(settings, variant, None, None, None, None, None, str(e),
-                             {"integrate": time.perf_counter() - t0, "classify": 0.0}, k)
+                             {"integrate": time.perf_counter() - t0, "classify": 0.0}, k, modes)
     t1 = time.perf_counter()
     n = variant.journals[k].node
     fr = settings.speed_rpm / 60
     try:
-        regime = classify(run[f"x{n}"], run[f"y{n}"], steps_per_rev, fr, *fn_ref)
-        spectrum = amplitude_spectrum(run[f"y{n}"], steps_per_rev * fr)
-        components = named_components(spectrum, fr, *fn_ref)
+        if modes is None:
+            regime = classify(run[f"x{n}"], run[f"y{n}"], steps_per_rev, fr, *fn_ref)
+            spectrum = amplitude_spectrum(run[f"y{n}"], steps_per_rev * fr)
+            components = named_components(spectrum, fr, *fn_ref)
+        else:
+            regime = classify(run[f"x{n}"], run[f"y{n}"], steps_per_rev, fr, modes=modes)
+            spectrum = amplitude_spectrum(run[f"y{n}"], steps_per_rev * fr)
+            components = _components_by_modes(spectrum, fr, regime)
     except RotorlibError as e:  # e.g. too few revolutions for the Poincaré test
         return ExplorerState(settings, variant, None, None, None, None, fn_ref, str(e),
-                             {"integrate": t1 - t0, "classify": time.perf_counter() - t1}, k)
+                             {"integrate": t1 - t0, "classify": time.perf_counter() - t1}, k, modes)
     return ExplorerState(settings, variant, run, regime, spectrum, components, fn_ref, None,
-                         {"integrate": t1 - t0, "classify": time.perf_counter() - t1}, k)
+                         {"integrate": t1 - t0, "classify": time.perf_counter() - t1}, k, modes)
+
+
+def _named_at_rest(rotor: Rotor) -> bool:
+    """Whether a sweep of ``rotor`` names its lines by the paper's at-rest fn1 and fn2 (``references="auto"``):
+    one oil film with a constant spring stand-in, as :func:`rotorlib.sweep` records ``fn_ref_hz`` and
+    :meth:`rotorlib.sweeps.Sweep.reference_rule` reads it; otherwise by the rotor's modes at speed."""
+    films = rotor.journals
+    return len(films) == 1 and films[0].spring is not None and not films[0].spring.tabulated
+
+
+def _components_by_modes(spectrum: Spectrum, fr: float, regime: Regime) -> Components:
+    """The lines of one spectrum named from the regime's mode lines: ``fn1``, ``fn2`` are the observed lines of
+    the modes :attr:`Regime.mode_labels` names (:func:`rotorlib.regimes.classify`'s rule, its default
+    thresholds), so the y spectrum's names agree with the regime's."""
+    peaks = find_peaks(spectrum)
+    named = name_peaks(peaks, fr, regime.fn1_hz, regime.fn2_hz, resolution_hz=spectrum.resolution_hz)
+    return Components(named, float(fr), regime.fn1_hz, regime.fn2_hz, spectrum.resolution_hz)
 
 
 @dataclass

@@ -34,7 +34,7 @@ from rotorlib.explorer import (
 )
 from rotorlib.regimes import classify
 from rotorlib.signal import amplitude_spectrum, named_components
-from rotorlib.sweeps import loading_condition, reference_frequencies
+from rotorlib.sweeps import loading_condition, mode_references, reference_frequencies, sweep
 
 RUN = {"revolutions": 30, "discard": 20, "steps_per_rev": 64}
 DOFS = ("x5", "y5", "x3", "y3", "x4", "y4")
@@ -312,7 +312,7 @@ def test_jeffcott_settings_are_its_parameters(jeffcott):
     v = replace(s, clearance=(50e-6, 60e-6), phase_deg=(90.0,)).rotor(jeffcott)
     assert [j.clearance for j in v.journals] == [50e-6, 60e-6] and v.unbalances[0].phase_deg == 90.0
     lines = compute_state(jeffcott, replace(s, viscosity=(0.02, -0.02)), **RUN)
-    assert not lines.ok and "with_journal: journal.viscosity = -0.02: allowed: a number > 0" in lines.error
+    assert not lines.ok and "with_journal: journal['B'].viscosity = -0.02: allowed: a number > 0" in lines.error
     text = lines.summary()
     assert "  u1 = 2.000e-04 kg m at 0 deg" in text and "  journal[B]: c = 50 µm, η = -0.02 Pa s" in text
     assert max(len(line) for line in text.splitlines() if "not computed" not in line) <= 46
@@ -384,5 +384,31 @@ def test_jeffcott_state_shows_the_chosen_film(jeffcott):
     assert st.journal_node == 3 and st.run.dofs[:2] == ("x3", "y3")
     run = integrate(jeffcott, 3000.0, RUN["revolutions"], RUN["steps_per_rev"], RUN["discard"], dofs=st.run.dofs)
     np.testing.assert_array_equal(st.run.q, run.q)
+    # no spring stand-ins: named by its own modes at this speed, as a sweep's references="auto" names it (the same
+    # calls, so equal to the last bit)
+    modes = tuple(mode_references(jeffcott, [3000.0], cache=False).at(0))
+    assert st.fn_ref_hz is None and st.modes == modes
+    assert st.regime == classify(run["x3"], run["y3"], RUN["steps_per_rev"], 50.0, modes=modes)
     c = compute_cascade(jeffcott, s, [2000.0, 3000.0], film="B", cache=False, **RUN)
     assert c.sweep.dofs == ("y3",)
+
+
+def test_jeffcott_above_its_threshold_whirls_in_a_forward_mode(jeffcott):
+    # the linear threshold of the Jeffcott rotor is about 4,320 rev/min (both films linearised); at 5,000 its first
+    # forward mode grows (real part > 0) and the journal whirls in it: the state names that mode, as a sweep of the
+    # same speed named by its modes does (Sweep.regimes, references="auto"), and the text says which line it is
+    st = compute_state(jeffcott, ExplorerSettings.default(jeffcott, 5000.0), **RUN)
+    assert st.ok, st.error
+    growing = [m for m in st.modes if m.real > 0]
+    assert [m.label for m in growing] == ["mode 1 FW"]
+    assert st.regime.category == "mode 1 FW" and st.regime.mode_labels[0] == "mode 1 FW"
+    # the whirl line is at the growing mode's frequency (to the record's resolution, fr / 30 = 2.8 Hz)
+    assert abs(st.regime.fn1_hz - growing[0].freq_hz) <= 5000 / 60 / RUN["revolutions"]
+    assert st.components.fn1_hz == st.regime.fn1_hz and "fn1" in [p.name for p in st.components.peaks]
+    sw = sweep(jeffcott, [5000.0], dofs=("x1", "y1"), cache=False, progress=False, **RUN)
+    assert sw.reference_rule() == "modes" and sw.regimes(1)[0].category == st.regime.category
+    text = st.summary()
+    assert "category mode 1 FW" in text and "  fn1: line of mode 1 FW" in text and "fn2 =" not in text
+    assert max(len(line) for line in text.splitlines()) <= 46
+    f = explorer_figure(st, None)
+    assert "mode 1 FW" in f.fig.get_suptitle()

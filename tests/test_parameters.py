@@ -116,10 +116,11 @@ def test_aliases_set_every_value_they_stand_for(rig, jeffcott):
 
 
 @pytest.mark.parametrize("name, value, match", [
-    ("journal[A].clearance", 0.0, "with_journal: journal.clearance = 0.0: allowed: a number > 0"),
-    ("journal[B].viscosity", -0.02, "with_journal: journal.viscosity = -0.02: allowed: a number > 0"),
-    ("journal[B].viscosity", float("nan"), "with_journal: journal.viscosity = nan"),
-    ("viscosity", 0.0, "with_journal: journal.viscosity = 0.0: allowed: a number > 0"),
+    # the description names the film refused (several films: journal['A']...)
+    ("journal[A].clearance", 0.0, "with_journal: journal['A'].clearance = 0.0: allowed: a number > 0"),
+    ("journal[B].viscosity", -0.02, "with_journal: journal['B'].viscosity = -0.02: allowed: a number > 0"),
+    ("journal[B].viscosity", float("nan"), "with_journal: journal['B'].viscosity = nan"),
+    ("viscosity", 0.0, "with_journal: journal['A'].viscosity = 0.0: allowed: a number > 0"),  # the first film
     ("unbalance[1].me", -1e-4, "with_unbalance: unbalance[1].me = -0.0001: allowed: a number >= 0"),
     ("unbalance[1].phase_deg", float("inf"), "with_unbalance: unbalance[1].phase_deg = inf"),
 ])
