@@ -34,6 +34,14 @@ code's). A folder that cannot be written warns once; the chunks are then kept in
 of the same object. :meth:`Study.dataset` assembles one labelled :class:`xarray.Dataset`; :meth:`Study.to_netcdf`
 writes it atomically.
 
+**Naming.** Each point's regime is that of the chosen film's orbit, named as :meth:`rotorlib.sweeps.Sweep.regimes`
+names it (``references="auto"``): by the paper's at-rest fn1 and fn2 for a rotor with one oil film and its spring
+stand-in (the rig: categories ``synchronous``, ``fn1``, ``fn2``, ``fn1+fn2``, ``other``, coded 0-4 as always), by the
+rotor's own modes at each speed otherwise (``synchronous``, the modes' labels such as ``mode 1 FW`` or
+``mode 1 FW+mode 2 FW``, ``decaying``, ``other``: the legend lists the mode categories that occur in the study).
+The ``category`` variable holds integer codes, its legend in ``flag_values`` / ``flag_meanings`` (CF: blanks
+within a name become underscores, ``mode_1_FW``); :func:`category_names` reads it back.
+
 **Reading it.** A line of the atlas is a run-up at one value of the other parameters. :func:`regime_table` gives
 the paper's Table 5 rows of one line; :func:`onsets` the turning points (:func:`rotorlib.landmarks.landmarks`,
 read off the per-speed categories) of every line along one axis, to draw the whip onset against the phase or the
@@ -87,11 +95,11 @@ from .errors import InputError, RotorlibError
 from .landmarks import involving, landmarks
 from .newmark import CONTACT_ECCENTRICITY, NewmarkScheme
 from .parameters import apply, film_name, parameter
-from .regimes import CATEGORIES, KINDS, Regime, RegimeRow
+from .regimes import CATEGORIES, DECAY_FRACTION, KINDS, Regime, RegimeRow
 from .signal import component_sort_key
 from .sweeps import MIN_REVOLUTIONS, Sweep, sweep
 
-__all__ = ["ENV_SCHEDULER", "RunReport", "Study", "local_cluster", "onsets", "regime_table"]
+__all__ = ["ENV_SCHEDULER", "RunReport", "Study", "category_names", "local_cluster", "onsets", "regime_table"]
 
 ENV_SCHEDULER = "ROTORLIB_DASK_SCHEDULER"
 # Speeds per chunk when not given: sweep's own batch size; small enough for load balance and fine-grained resume,
@@ -101,9 +109,9 @@ CHUNK_SPEEDS = 24
 # few seconds; remote ones that are started by hand may need the argument raised)
 WORKER_TIMEOUT_S = 30.0
 
-# Codes of the dataset (legends in the variables' flag_values / flag_meanings, CF style); -1: no regime (status)
+# Codes of the dataset (legends in the variables' flag_values / flag_meanings, CF style); -1: no regime (status).
+# Categories are coded when the dataset is assembled (a rotor named by its modes has its own): module docstring.
 KIND_CODES = {k: i for i, k in enumerate(KINDS)}
-CATEGORY_CODES = {c: i for i, c in enumerate(CATEGORIES)}
 STATUS_MEANINGS = ("not-computed", "ok", "contact", "newton-failure", "non-finite")  # codes -1, 0, 1, 2, 3
 STATUS_NOT_COMPUTED = -1
 FEATURE_SEP = ", "
@@ -158,12 +166,13 @@ def _run_chunk(spec: dict[str, Any]) -> dict[str, Any]:
     numba.set_num_threads(1)  # one core per task: parallelism comes from the workers
     try:
         rotor = rotor_from_plain(spec["rotor"])
+        node = int(spec["dofs"][1][1:])  # the chosen film's (x, y) are the chunk's DOFs
         s = sweep(rotor, spec["speeds_rpm"], model=spec["model"], revolutions=spec["revolutions"],
                   discard=spec["discard"], steps_per_rev=spec["steps_per_rev"], dofs=tuple(spec["dofs"]),
                   gamma=spec["gamma"], contact_eccentricity=spec["contact_eccentricity"], cache=False,
                   progress=False)
-        regs = s.regimes()
-        pp = s.peak_to_peak()
+        regs = s.regimes(node)  # references="auto": the rig at rest, any other rotor by its modes at speed
+        pp = s.peak_to_peak(f"y{node}")
         threads_in_task = numba.get_num_threads()
     finally:
         numba.set_num_threads(threads)
@@ -175,7 +184,10 @@ def _run_chunk(spec: dict[str, Any]) -> dict[str, Any]:
         "key": spec["key"],
         "speeds_rpm": s.speeds_rpm.tolist(),
         "kind": [-1 if r is None else KIND_CODES[r.kind] for r in regs],
-        "category": [-1 if r is None else CATEGORY_CODES[r.category] for r in regs],
+        "category": ["" if r is None else r.category for r in regs],
+        "references": s.reference_rule(),
+        "fn1_mode": ["" if r is None or not r.mode_labels else r.mode_labels[0] or "" for r in regs],
+        "fn2_mode": ["" if r is None or not r.mode_labels else r.mode_labels[1] or "" for r in regs],
         "period": [0 if r is None or r.period is None else int(r.period) for r in regs],
         "features": ["" if r is None else FEATURE_SEP.join(sorted(r.features, key=component_sort_key))
                      for r in regs],
@@ -183,6 +195,8 @@ def _run_chunk(spec: dict[str, Any]) -> dict[str, Any]:
         "sub_amplitude": [np.nan if r is None else num(r.sub_amplitude) for r in regs],
         "fn1_hz": [np.nan if r is None else num(r.fn1_hz) for r in regs],
         "fn2_hz": [np.nan if r is None else num(r.fn2_hz) for r in regs],
+        "growth_rate": [np.nan if r is None else num(r.growth_rate) for r in regs],
+        "line_ratio": [np.nan if r is None else num(r.line_ratio) for r in regs],
         "peak_to_peak": pp.tolist(),
         "status": s.status.astype(int).tolist(),
         "error": [s.errors.get(float(v), "") for v in s.speeds_rpm],
@@ -542,12 +556,14 @@ class Study:
                 f"atlas: worker {w['host']}:{w['pid']} runs rotorlib from {w['rotorlib']} (source "
                 f"{w['source'][:12]}), the client {Path(__file__).parent} (source {source_hash()[:12]}): "
                 "allowed: workers that import the same rotorlib as the client (install it there, or set PYTHONPATH)")
-        meta = {k: res[k] for k in ("key", "features", "error", "fn_ref_hz", "worker")}
+        meta = {k: res[k] for k in ("key", "category", "features", "error", "fn_ref_hz", "references", "fn1_mode",
+                                    "fn2_mode", "worker")}
         meta["params"] = chunk.params
         arrays = {"speeds_rpm": np.asarray(res["speeds_rpm"], dtype=float),
-                  **{k: np.asarray(res[k], dtype=np.int8) for k in ("kind", "category", "period", "status")},
+                  **{k: np.asarray(res[k], dtype=np.int8) for k in ("kind", "period", "status")},
                   **{k: np.asarray(res[k], dtype=float) for k in ("sub_hz", "sub_amplitude", "fn1_hz", "fn2_hz",
-                                                                  "peak_to_peak", "newton_mean")}}
+                                                                  "growth_rate", "line_ratio", "peak_to_peak",
+                                                                  "newton_mean")}}
         written = self._files and write_entry(
             self.chunk_path(chunk), lambda p: atomic_save_npz(p, **arrays, meta=np.array(json.dumps(meta))),
             self._warn_folder)
@@ -666,7 +682,11 @@ class Study:
         coordinates; each has its units and long name (:mod:`rotorlib.parameters`). Variables: ``category``
         and ``kind`` (integer codes, legends in ``flag_values`` / ``flag_meanings``), ``period``, ``features``,
         ``sub_hz``, ``sub_amplitude``, ``fn1_hz``, ``fn2_hz``, ``peak_to_peak`` (journal y), ``status``,
-        ``error``, ``newton_mean``. Every input is in the attributes.
+        ``error``, ``newton_mean``; for a rotor named by its modes (``references = "modes"`` in the attributes)
+        also ``growth_rate`` and ``line_ratio`` of the strongest non-synchronous line (what ``decaying`` is read
+        from), and ``fn1_mode``, ``fn2_mode``, the labels of the modes whose lines ``fn1_hz`` and ``fn2_hz`` are (the
+        paper's ``fn1_ref_hz``, ``fn2_ref_hz`` are then NaN: the references are the modes at each speed). Every
+        input is in the attributes.
 
         Parameters
         ----------
@@ -684,24 +704,35 @@ class Study:
         shape = (self.speeds_rpm.size, *(len(self.values[a]) for a in self.dims[1:]))
         ints = {k: np.full(shape, -1 if k != "period" else 0, dtype=np.int8)
                 for k in ("kind", "category", "period", "status")}
-        floats = {k: np.full(shape, np.nan) for k in ("sub_hz", "sub_amplitude", "fn1_hz", "fn2_hz",
-                                                      "peak_to_peak", "newton_mean")}
-        strings = {k: np.full(shape, "", dtype=object) for k in ("features", "error")}
+        floats = {k: np.full(shape, np.nan) for k in ("sub_hz", "sub_amplitude", "fn1_hz", "fn2_hz", "growth_rate",
+                                                      "line_ratio", "peak_to_peak", "newton_mean")}
+        strings = {k: np.full(shape, "", dtype=object) for k in ("category", "features", "error", "fn1_mode",
+                                                                 "fn2_mode")}
         fn_ref = None
+        rules = set()
         for c in self.chunks:
             if c.key not in entries:
                 continue
             z = entries[c.key]
             meta = z["meta"]
             at = (c.speeds, *c.index)
-            for k in ints:
+            for k in ("kind", "period", "status"):  # the category is coded below, from its name
                 ints[k][at] = z[k]
             for k in floats:
                 floats[k][at] = z[k]
             for k in strings:
                 strings[k][at] = meta[k]
             fn_ref = fn_ref or meta["fn_ref_hz"]
+            rules.add(meta["references"])
         fn_ref = fn_ref or [math.nan, math.nan]
+        # one rule for the whole study (its variants differ in values the rule does not read); none computed yet:
+        # the rule a sweep of the rotor itself follows
+        by_modes = "modes" in rules if rules else not _named_at_rest(self.rotor)
+        legend = _category_legend(strings["category"], by_modes)
+        ints["category"] = np.vectorize(lambda c: legend.index(c) - 1 if c else -1, otypes=[np.int8])(
+            strings.pop("category"))
+        if not by_modes:  # the rig's dataset keeps its variables
+            del strings["fn1_mode"], strings["fn2_mode"], floats["growth_rate"], floats["line_ratio"]
 
         def flags(codes: Sequence[str], low: int = -1) -> dict[str, Any]:
             return {"flag_values": np.arange(low, low + len(codes), dtype=np.int8), "flag_meanings": " ".join(codes)}
@@ -709,7 +740,7 @@ class Study:
         dims = self.dims
         data = {
             "category": (dims, ints["category"], {"long_name": "regime category (rotorlib.regimes.Regime.category)",
-                                                  **flags(("none", *CATEGORIES))}),
+                                                  **flags([c.replace(" ", "_") for c in legend])}),
             "kind": (dims, ints["kind"], {"long_name": "kind of motion (rotorlib.regimes.KINDS)",
                                           **flags(("none", *KINDS))}),
             "period": (dims, ints["period"], {"long_name": "Poincare period n (0: not periodic, or failed)"}),
@@ -730,6 +761,15 @@ class Study:
             "error": (dims, strings["error"].astype(str), {"long_name": "why a failed point failed"}),
             "newton_mean": (dims, floats["newton_mean"], {"long_name": "mean Newton iterations per step"}),
         }
+        if by_modes:
+            for k in ("fn1_mode", "fn2_mode"):
+                data[k] = (dims, strings[k].astype(str), {"long_name": f"the mode whose line {k[:3]}_hz is ('': "
+                                                                       "none)"})
+            data["growth_rate"] = (dims, floats["growth_rate"], {"units": "1/s", "long_name": "growth rate of the "
+                                                                 "strongest non-synchronous line (NaN: none)"})
+            data["line_ratio"] = (dims, floats["line_ratio"], {"long_name": "its amplitude over the record's second "
+                                                               "half relative to the first (below "
+                                                               f"{DECAY_FRACTION}: decaying)"})
         coords: dict[str, Any] = {"speed_rpm": ("speed_rpm", self.speeds_rpm, {"units": "rev/min",
                                                                                "long_name": "shaft speed"})}
         for name, p in self.parameters.items():
@@ -747,6 +787,7 @@ class Study:
                if {"me", "phase_deg"} & set(self.parameters) else {}),
             "film": film_name(self.rotor, self.film),
             "journal_node": film.node,
+            "references": "modes" if by_modes else "at-rest",
             "fn1_ref_hz": float(fn_ref[0]),
             "fn2_ref_hz": float(fn_ref[1]),
             "code": source_key(__name__),
@@ -779,6 +820,50 @@ class Study:
             Path(tmp).unlink(missing_ok=True)
             raise
         return path
+
+
+def _named_at_rest(rotor: Rotor) -> bool:
+    """The rule of :meth:`rotorlib.sweeps.Sweep.reference_rule` for a rotor: one oil film with a constant spring
+    stand-in (the sweep records fn1 and fn2 at rest) is named by them; any other rotor by its modes at speed."""
+    films = rotor.journals
+    return len(films) == 1 and films[0].spring is not None and not films[0].spring.tabulated
+
+
+def _mode_key(category: str) -> tuple:
+    """Sort key of a category by modes: by the modes' numbers, forward before backward (``mode 2 FW`` before
+    ``mode 10 FW``), single modes before pairs."""
+    parts = [m.split() for m in category.split("+")]
+    return len(parts), [(int(n), {"FW": 0, "BW": 1}.get(w, 2)) for _, n, w in parts]
+
+
+def _category_legend(categories: np.ndarray, by_modes: bool) -> list[str]:
+    """Category names in code order, code -1 first (``"none"``): the paper's five, or for naming by modes
+    ``synchronous``, the mode categories present, ``decaying``, ``other``."""
+    if not by_modes:
+        return ["none", *CATEGORIES]
+    fixed = ("synchronous", "decaying", "other")
+    present = {str(c) for c in np.ravel(categories) if c and c not in fixed}
+    return ["none", "synchronous", *sorted(present, key=_mode_key), "decaying", "other"]
+
+
+def category_names(ds: Any) -> dict[int, str]:
+    """The category of each code of an atlas's ``category`` variable (its ``flag_values`` / ``flag_meanings``).
+
+    Examples
+    --------
+    >>> import xarray as xr
+    >>> ds = xr.Dataset({"category": ("speed_rpm", [0, 1, 2], {"flag_values": [-1, 0, 1, 2, 3, 4],
+    ...                  "flag_meanings": "none synchronous mode_1_FW mode_1_FW+mode_2_FW decaying other"})})
+    >>> category_names(ds)[2]
+    'mode 1 FW+mode 2 FW'
+    """
+    codes = ds["category"]
+    meanings, values = codes.attrs.get("flag_meanings"), codes.attrs.get("flag_values")
+    if meanings is None or values is None:
+        raise InputError("onsets: the category variable has no flag_values / flag_meanings: allowed: a dataset of "
+                         "rotorlib.atlas.Study.dataset")
+    # CF flag meanings are words: a category's blanks were written as underscores (no category holds one)
+    return dict(zip((int(v) for v in values), (m.replace("_", " ") for m in meanings.split()), strict=True))
 
 
 def local_cluster(n_workers: int | None = None, **kwargs: Any):
@@ -897,10 +982,16 @@ def regime_table(ds: Any, **sel: float) -> list[RegimeRow]:
         raise InputError(f"regime_table: {int((status == STATUS_NOT_COMPUTED).sum())} speeds of this line are not "
                          "computed: allowed: a line of a finished study (run it)")
     regs: list[Regime | None] = []
-    for st, k, n, f in zip(status, line["kind"].values, line["period"].values, line["features"].values,
-                           strict=True):
+    by_modes = "fn1_mode" in line  # named by the modes at speed: what the category is read from is kept too
+    for i, (st, k, n, f) in enumerate(zip(status, line["kind"].values, line["period"].values,
+                                          line["features"].values, strict=True)):
         feats = tuple(sorted(x for x in str(f).split(FEATURE_SEP) if x))
-        regs.append(Regime(KINDS[int(k)], int(n) or None, None, None, None, [], feats) if st == 0 else None)
+        extra: dict[str, Any] = {}
+        if by_modes:
+            g, q = (float(line[v].values[i]) for v in ("growth_rate", "line_ratio"))
+            extra = {"mode_labels": tuple(str(line[v].values[i]) or None for v in ("fn1_mode", "fn2_mode")),
+                     "growth_rate": g if math.isfinite(g) else None, "line_ratio": q if math.isfinite(q) else None}
+        regs.append(Regime(KINDS[int(k)], int(n) or None, None, None, None, [], feats, **extra) if st == 0 else None)
     return Sweep.regime_table(_SpeedLine(line["speed_rpm"].values), regimes=regs)
 
 
@@ -908,11 +999,7 @@ def _line_categories(line: Any) -> list[str | None]:
     """Category names of one atlas line from its integer codes (legend in the variable's attributes); None where
     the point failed."""
     codes = line["category"]
-    meanings, values = codes.attrs.get("flag_meanings"), codes.attrs.get("flag_values")
-    if meanings is None or values is None:
-        raise InputError("onsets: the category variable has no flag_values / flag_meanings: allowed: a dataset of "
-                         "rotorlib.atlas.Study.dataset")
-    names = dict(zip((int(v) for v in values), meanings.split(), strict=True))
+    names = category_names(line)
     status = line["status"].values
     if (status == STATUS_NOT_COMPUTED).any():
         raise InputError(f"onsets: {int((status == STATUS_NOT_COMPUTED).sum())} speeds of a line are not computed: "
@@ -933,7 +1020,7 @@ _ONSETS = {
 }
 
 
-def onsets(ds: Any, along: str, **sel: float):
+def onsets(ds: Any, along: str, *, modes: tuple[str, str] | None = None, **sel: float):
     """The landmarks (:func:`rotorlib.landmarks.landmarks`) of every line of an atlas along one of its axes.
 
     Each line is read off its per-speed categories (the atlas keeps categories, not regimes) by
@@ -954,6 +1041,11 @@ def onsets(ds: Any, along: str, **sel: float):
                                                   (:func:`~rotorlib.landmarks.involving`)
     ============================================  ===============================================================
 
+    **Modes.** ``fn1`` and ``fn2`` are the paper's for an atlas named so; for one named by its modes at speed they
+    read as the two modes ``modes`` names (:func:`~rotorlib.landmarks.landmarks`' ``modes``), by default the two
+    single modes involved at the most points of the selection (ties: the lower mode first), the whirl mode first.
+    The attribute ``modes`` says which.
+
     **Failed points** (``status > 0``: contact, divergence) are left out of their line, which is read on its
     computed speeds only: a failed point neither ends a range nor starts one (in a sweep's landmarks, where the
     failed speed is given as None, it ends every range), so that a contact failure inside a persisting whip or the
@@ -965,6 +1057,9 @@ def onsets(ds: Any, along: str, **sel: float):
         :meth:`Study.dataset`.
     along
         The axis the lines are taken along (``"phase_deg"``, ``"me"``...).
+    modes
+        For an atlas named by its modes: the whirl/whip mode and the second mode (``("mode 1 FW", "mode 2 FW")``);
+        default as above. Ignored for the paper's names.
     sel
         One value of every other axis but speed (``phase_deg=180``...).
 
@@ -997,12 +1092,13 @@ def onsets(ds: Any, along: str, **sel: float):
         raise InputError(f"onsets: the selection leaves dimensions {sub['category'].dims}: allowed: one value of "
                          f"each dimension but speed_rpm and {along}")
     speeds = sub["speed_rpm"].values
+    lines = [_line_categories(sub.sel({along: v})) for v in sub[along].values]
+    pair = _onset_modes(lines, category_names(sub), modes)
     cols: dict[str, list[float]] = {k: [] for k in (*_ONSETS, "fn1_speeds", "fn2_speeds", "failed_speeds")}
-    for v in sub[along].values:
-        cats = _line_categories(sub.sel({along: v}))
+    for cats in lines:
         ok = [c is not None for c in cats]
         if any(ok):
-            lm = landmarks(speeds[ok], [c for c in cats if c is not None])
+            lm = landmarks(speeds[ok], [c for c in cats if c is not None], modes=pair)
             found = {k: getattr(lm, a) for k, (a, _) in _ONSETS.items() if a}
             found["synchronous_from_rpm"], found["synchronous_to_rpm"] = lm.longest_synchronous_after_whirl or (None,
                                                                                                               None)
@@ -1010,8 +1106,8 @@ def onsets(ds: Any, along: str, **sel: float):
             found = dict.fromkeys(_ONSETS)
         for k, x in found.items():
             cols[k].append(np.nan if x is None else float(x))
-        cols["fn1_speeds"].append(sum(involving(c, "fn1") for c in cats))
-        cols["fn2_speeds"].append(sum(involving(c, "fn2") for c in cats))
+        cols["fn1_speeds"].append(sum(involving(c, pair[0]) for c in cats))
+        cols["fn2_speeds"].append(sum(involving(c, pair[1]) for c in cats))
         cols["failed_speeds"].append(len(cats) - sum(ok))
     data = {k: ((along,), np.array(cols[k]), {"units": "rev/min", "long_name": long})
             for k, (_, long) in _ONSETS.items()}
@@ -1020,4 +1116,24 @@ def onsets(ds: Any, along: str, **sel: float):
     step = float(np.median(np.diff(speeds))) if speeds.size > 1 else np.nan
     coords = {along: sub[along]}
     coords.update({k: c for k, c in sub.coords.items() if c.ndim == 0})  # the fixed parameters
-    return xr.Dataset(data, coords=coords, attrs={"speed_step_rpm": step, "rules": "rotorlib.landmarks"})
+    return xr.Dataset(data, coords=coords, attrs={"speed_step_rpm": step, "rules": "rotorlib.landmarks",
+                                                  "modes": ", ".join(pair)})
+
+
+def _onset_modes(lines: list[list[str | None]], names: dict[int, str],
+                 modes: tuple[str, str] | None) -> tuple[str, str]:
+    """What fn1 and fn2 read as (:func:`onsets`): the paper's, the given pair, or the two single modes involved at
+    the most points (ties: in the legend's order, the lower mode first)."""
+    labels = [m for m in names.values() if m.startswith("mode ") and "+" not in m]
+    if not any(m.startswith("mode ") for m in names.values()) and "decaying" not in names.values():
+        return ("fn1", "fn2")  # the paper's names
+    if modes is not None:
+        return modes  # landmarks refuses a bad pair in its own words
+    count = {m: sum(involving(c, m) for line in lines for c in line) for m in labels}
+    order = sorted(labels, key=lambda m: -count[m])  # stable: the legend's order breaks ties
+    # a second mode that never occurs, where the atlas has fewer than two
+    spare = (f"mode {k} FW" for k in range(1, len(order) + 3))
+    while len(order) < 2:
+        order.append(next(m for m in spare if m not in order))
+    first, second = order[:2]
+    return first, second
