@@ -1124,7 +1124,8 @@ def _onset_modes(lines: list[list[str | None]], names: dict[int, str],
                  modes: tuple[str, str] | None) -> tuple[str, str]:
     """What fn1 and fn2 read as (:func:`onsets`): the paper's, the given pair, or the two single modes involved at
     the most points (ties: in the legend's order, the lower mode first)."""
-    labels = [m for m in names.values() if m.startswith("mode ") and "+" not in m]
+    # every single mode of the legend, also those met only in a pair ("mode 1 FW+mode 2 FW")
+    labels = list(dict.fromkeys(m for c in names.values() if c.startswith("mode ") for m in c.split("+")))
     if not any(m.startswith("mode ") for m in names.values()) and "decaying" not in names.values():
         return ("fn1", "fn2")  # the paper's names
     if modes is not None:

@@ -5,7 +5,8 @@ Each function takes a dataset of :meth:`rotorlib.atlas.Study.dataset` (or the on
 :class:`~matplotlib.figure.Figure`; save it with :func:`rotorlib.plots.save_figure`. A map has the speed (rev/min)
 on x and one other axis of the atlas on y (the disc-2 phase, the unbalance magnitude...); cells are centred on the
 computed points and end midway between them. As in every figure of the project, categories take
-:data:`rotorlib.plots.CATEGORY_COLOURS`, displacements are in µm and failed points (contact, divergence) are marked
+:data:`rotorlib.plots.CATEGORY_COLOURS` (the categories of an atlas named by its modes at speed, ``mode 1 FW``...,
+``decaying``: :func:`category_colour`), displacements are in µm and failed points (contact, divergence) are marked
 with black crosses and named in the legend, never left as silent gaps.
 
 Contents
@@ -16,6 +17,8 @@ Contents
     One numerical variable at every point: the dominant subsynchronous frequency, the peak-to-peak amplitude.
 :func:`plot_onsets`
     Whirl, whip and second-mode onset speeds against a parameter.
+:func:`category_colour`
+    The colour of any regime category.
 """
 
 from __future__ import annotations
@@ -26,7 +29,7 @@ from typing import Any
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
-from matplotlib.colors import BoundaryNorm, ListedColormap, LogNorm, Normalize
+from matplotlib.colors import BoundaryNorm, ListedColormap, LogNorm, Normalize, to_hex, to_rgb
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
@@ -41,9 +44,10 @@ from .plots import (
     _styled,
     subplots,
 )
-from .regimes import CATEGORIES
+from .regimes import CATEGORIES, is_category
 
-__all__ = ["example_atlas", "plot_category_map", "plot_onsets", "plot_quantity_map"]
+__all__ = ["DECAYING_COLOUR", "category_colour", "example_atlas", "plot_category_map", "plot_onsets",
+           "plot_quantity_map"]
 
 AXIS_LABELS = {
     "phase_deg": "Phase of disc 2's unbalance (deg)",
@@ -63,6 +67,9 @@ QUANTITY_LABELS = {
 }
 """Colour-bar label of each variable of an atlas (its unit is added)."""
 
+DECAYING_COLOUR = "#fdd0a2"
+"""A decaying transient (naming by modes): light orange, between the synchronous green and a whirl's colour."""
+
 NO_VALUE_COLOUR = "#f2f2f2"
 """Cells without a value (no subsynchronous line, no regime)."""
 
@@ -77,6 +84,43 @@ ONSET_STYLES = {
 
 _MARKERS = ("o", "s", "^", "D", "v")
 _UM = 1e6  # m -> µm
+
+
+def category_colour(category: str) -> str:
+    """The colour of a regime category (:attr:`rotorlib.regimes.Regime.category`), as a hex string.
+
+    The paper's categories take :data:`rotorlib.plots.CATEGORY_COLOURS`; ``decaying`` :data:`DECAYING_COLOUR`; a
+    mode its number's colour (:data:`rotorlib.plots.MODE_COLOURS`: mode k FW the k-th), a backward mode that colour
+    half-way to white, and two modes together the mean of their colours.
+
+    Examples
+    --------
+    >>> category_colour("fn1"), category_colour("mode 1 FW"), category_colour("mode 1 BW")
+    ('#1f77b4', '#1f77b4', '#8fbbda')
+    """
+    if not is_category(category):
+        raise InputError(f"category_colour: {category!r}: allowed: a regime category (rotorlib.regimes.is_category)")
+    if category in CATEGORY_COLOURS:
+        return to_hex(CATEGORY_COLOURS[category])
+    if category == "decaying":
+        return DECAYING_COLOUR
+    rgbs = []
+    for mode in category.split("+"):
+        _, k, sense = mode.split()
+        rgb = np.array(to_rgb(MODE_COLOURS[(int(k) - 1) % len(MODE_COLOURS)]))
+        rgbs.append(0.5 * (rgb + 1.0) if sense == "BW" else rgb)
+    return to_hex(np.mean(rgbs, axis=0))
+
+
+def _categories(da: Any) -> list[str]:
+    """The category of each code 0, 1, ... of an atlas's ``category`` variable (:func:`rotorlib.atlas.category_names`);
+    the paper's when the variable has no legend (a dataset made by hand)."""
+    from .atlas import category_names
+
+    if "flag_meanings" not in da.attrs:
+        return list(CATEGORIES)
+    names = category_names(da.to_dataset(name="category"))
+    return [names[k] for k in sorted(names) if k >= 0]
 
 
 def _edges(c: np.ndarray) -> np.ndarray:
@@ -168,8 +212,10 @@ def plot_category_map(ds: Any, y: str, ax: Axes | None = None, *, y_ref: float |
 
     Notes
     -----
-    Cells are coloured by :data:`rotorlib.plots.CATEGORY_COLOURS`; a point without a regime (failed, or not
-    computed in a partial dataset) is left blank, and a failed one carries a cross.
+    Cells are coloured by :func:`category_colour` (the paper's categories: :data:`rotorlib.plots.CATEGORY_COLOURS`),
+    the categories read off the dataset's legend (:func:`rotorlib.atlas.category_names`: the paper's for the rig,
+    the modes' names for a rotor named by its modes); a point without a regime (failed, or not computed in a
+    partial dataset) is left blank, and a failed one carries a cross.
 
     Examples
     --------
@@ -185,14 +231,14 @@ def plot_category_map(ds: Any, y: str, ax: Axes | None = None, *, y_ref: float |
     speeds, yv_raw = cat["speed_rpm"].values, cat[y].values
     yv, y_label = _y_axis(yv_raw.astype(float), y, y_ref, cat[y].attrs.get("units", ""))
     codes = cat.values.astype(int)
+    names = _categories(ds["category"])
     fig, ax = (subplots(figsize=(7.5, 3.8)) if ax is None else (ax.figure, ax))
-    cmap = ListedColormap([CATEGORY_COLOURS[c] for c in CATEGORIES])
-    norm = BoundaryNorm(np.arange(-0.5, len(CATEGORIES)), cmap.N)
+    cmap = ListedColormap([category_colour(c) for c in names])
+    norm = BoundaryNorm(np.arange(-0.5, len(names)), cmap.N)
     ax.pcolormesh(_edges(speeds), _edges(yv), np.ma.masked_less(codes, 0), cmap=cmap, norm=norm,
                   rasterized=True)
     _mesh_axes(ax, speeds, yv, y, y_label)
-    handles: list = [Patch(facecolor=CATEGORY_COLOURS[c], label=c) for k, c in enumerate(CATEGORIES)
-                     if (codes == k).any()]
+    handles: list = [Patch(facecolor=category_colour(c), label=c) for k, c in enumerate(names) if (codes == k).any()]
     handles += _failed(ax, speeds, yv, status.values)
     _legend(ax, handles, legend)
     if title:
@@ -318,8 +364,11 @@ def plot_onsets(items: Mapping[str, Any], along: str, ax: Axes | None = None, *,
             raise InputError(f"plot_onsets: {label!r} is not along {along!r} (dims {tuple(o.dims)})")
         x, x_label = _y_axis(o[along].values.astype(float), along, y_ref, o[along].attrs.get("units", ""))
         marker = _MARKERS[k % len(_MARKERS)]
+        second = str(o.attrs.get("modes", "fn1, fn2")).split(", ")[-1]  # an atlas named by its modes: its name
         for q in quantities:
             name, colour, ls = ONSET_STYLES[q]
+            if q == "fn2_onset_rpm" and second != "fn2":
+                name = f"{second} onset"
             text = name if len(items) == 1 else f"{name}, {label}"
             (line,) = ax.plot(x, o[q].values, color=colour, ls=ls, marker=marker, label=text,
                               mfc="white" if ls != "-" else colour)

@@ -36,12 +36,12 @@ import xarray as xr
 
 import rotorlib as rl
 from rotorlib import atlas, cache
-from rotorlib.atlas import Study, onsets, regime_table
+from rotorlib.atlas import Study, category_names, onsets, regime_table
 from rotorlib.description import rotor_from_plain
 from rotorlib.errors import CacheWarning, InputError, RotorlibError
 from rotorlib.landmarks import landmarks
-from rotorlib.regimes import CATEGORIES, KINDS
-from rotorlib.sweeps import sweep
+from rotorlib.regimes import CATEGORIES, KINDS, is_category
+from rotorlib.sweeps import mode_references, sweep
 
 SPEEDS = [2000.0, 3000.0, 5000.0]
 TINY = {"revolutions": 32, "discard": 16, "steps_per_rev": 64}
@@ -157,13 +157,58 @@ def test_rotor_needs_an_oil_film(rig):
 
 
 def test_jeffcott_atlas_matches_direct_sweeps():
+    # the film shown is B (node 3): each line is a sweep recording B's orbit, classified at B's node, named by the
+    # rotor's modes at each speed (no stand-ins: Sweep.regimes' "auto" rule)
     j = rl.load_rotor("data/jeffcott_two_journals.toml")
     study = Study(j, SPEEDS, axes={"journal[A].clearance": [45e-6, 50e-6]}, film="B", **TINY, cache=False)
     study.run(scheduler="synchronous")
     ds = study.dataset()
+    assert ds.attrs["journal_node"] == 3 and ds.attrs["film"] == "journal[B]" and ds.peak_to_peak.attrs["dof"] == "y3"
+    names = category_names(ds)
     for c in (45e-6, 50e-6):
         s = sweep(j.with_journal("A", clearance=c), SPEEDS, dofs=("x3", "y3"), cache=False, progress=False, **TINY)
-        np.testing.assert_array_equal(ds.peak_to_peak.sel({"journal[A].clearance": c}).values, s.peak_to_peak())
+        line = ds.sel({"journal[A].clearance": c})
+        np.testing.assert_array_equal(line.peak_to_peak.values, s.peak_to_peak("y3"))
+        regs = s.regimes(3)
+        assert s.reference_rule() == "modes"
+        assert [names[int(k)] for k in line.category.values] == [r.category for r in regs]
+        assert line.kind.values.tolist() == [KINDS.index(r.kind) for r in regs]
+        for name in ("sub_hz", "fn1_hz", "fn2_hz", "growth_rate", "line_ratio"):
+            want = [np.nan if getattr(r, name) is None else getattr(r, name) for r in regs]
+            np.testing.assert_array_equal(line[name].values, want, err_msg=name)
+        assert [(a or None, b or None) for a, b in zip(line.fn1_mode.values, line.fn2_mode.values, strict=True)] \
+            == [r.mode_labels for r in regs]
+        assert regime_table(ds, **{"journal[A].clearance": c}) == s.regime_table(3, regimes=regs)
+
+
+def test_jeffcott_atlas_categories_are_its_modes_names(tmp_path):
+    # speed x journal[A].clearance on the rotor without stand-ins: its categories are the names of its modes at
+    # speed; above the linear threshold (about 4,320 rev/min at 50 um) the whirl is the mode that grows there
+    j = rl.load_rotor("data/jeffcott_two_journals.toml")
+    clearances = [45e-6, 50e-6, 55e-6]
+    study = Study(j, SPEEDS, axes={"journal[A].clearance": clearances}, **TINY, cache=False)
+    assert study.dims == ("speed_rpm", "journal[A].clearance")
+    study.run(scheduler="synchronous")
+    ds = xr.open_dataset(study.to_netcdf(tmp_path / "jeffcott.nc"))  # the legend as a file holds it
+    assert ds.attrs["references"] == "modes" and np.isnan(ds.attrs["fn1_ref_hz"])
+    names = category_names(ds)
+    legend = [names[k] for k in sorted(names)]
+    present = {names[int(k)] for k in np.unique(ds.category.values)}
+    # the fixed categories of naming by modes, and between them exactly the mode categories that occur
+    assert legend[:2] == ["none", "synchronous"] and legend[-2:] == ["decaying", "other"]
+    modal = [c for c in legend if c.startswith("mode ")]
+    assert modal and set(modal) <= present and all(is_category(c) for c in modal)
+    assert not present & set(CATEGORIES[1:4])  # no paper name (fn1, fn2, fn1+fn2)
+    for c in clearances:
+        growing = [m.label for m in mode_references(j.with_journal("A", clearance=c), [5000.0]).at(0) if m.real > 0]
+        assert names[int(ds.category.sel({"speed_rpm": 5000.0, "journal[A].clearance": c}))] == growing[0]
+    # onsets read the modes: by default the whirl mode is the one involved at the most points
+    o = onsets(ds, "journal[A].clearance")
+    assert o.attrs["modes"].startswith("mode 1 FW, ")
+    assert o.whirl_onset_rpm.values.tolist() == [5000.0] * 3 and o.fn1_speeds.values.tolist() == [1] * 3
+    other = onsets(ds, "journal[A].clearance", modes=("mode 2 FW", "mode 1 FW"))  # as asked: no whirl in mode 2
+    assert other.attrs["modes"] == "mode 2 FW, mode 1 FW" and other.whirl_onset_rpm.isnull().all()
+    assert other.fn2_speeds.values.tolist() == [1] * 3
 
 
 # ------------------------------------------------------------------------------ the 2-worker local cluster

@@ -15,12 +15,12 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 from matplotlib.collections import QuadMesh
-from matplotlib.colors import LogNorm, to_hex
+from matplotlib.colors import LogNorm, to_hex, to_rgb
 
 from rotorlib.atlas import onsets
 from rotorlib.errors import InputError
-from rotorlib.plots import CATEGORY_COLOURS, FAILED_LABEL
-from rotorlib.plots_atlas import example_atlas, plot_category_map, plot_onsets, plot_quantity_map
+from rotorlib.plots import CATEGORY_COLOURS, FAILED_LABEL, MODE_COLOURS
+from rotorlib.plots_atlas import category_colour, example_atlas, plot_category_map, plot_onsets, plot_quantity_map
 from rotorlib.regimes import CATEGORIES
 
 
@@ -128,3 +128,33 @@ def test_any_parameter_axis_is_labelled_by_its_name_and_units():
     assert ax.get_yticks().tolist() == list(range(0, 361, 30))  # a phase: 30-degree ticks, as the rig's
     ax = plot_onsets({"x": onsets(ds, "unbalance[2].phase_deg")}, "unbalance[2].phase_deg").axes[0]
     assert ax.get_xlabel() == "unbalance[2].phase_deg (degree)" and ax.get_xticks().tolist()[-1] == 360
+
+
+def test_a_map_named_by_modes_draws_the_modes_categories():
+    # an atlas of a rotor named by its modes at speed (rotorlib.atlas: its legend lists the mode categories that
+    # occur, blanks written as underscores): every cell has its category's colour, the legend the modes' names
+    ds = example_atlas()
+    names = ["synchronous", "mode 1 FW", "mode 1 BW", "mode 1 FW+mode 2 FW", "decaying", "other"]
+    ds.category.attrs.update(flag_values=np.arange(-1, len(names), dtype=np.int8),
+                             flag_meanings=" ".join(["none", *(n.replace(" ", "_") for n in names)]))
+    ax = plot_category_map(ds, "phase_deg").axes[0]
+    mesh = _mesh(ax)
+    codes = ds.category.transpose("phase_deg", "speed_rpm").values
+    colours = mesh.cmap(mesh.norm(np.ma.masked_less(codes, 0)))
+    for (i, j), code in np.ndenumerate(codes):
+        if code >= 0:
+            assert to_hex(colours[i, j]) == category_colour(names[code])
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == [*names[:4], FAILED_LABEL]
+    # the colours: a mode's number's, a backward mode half-way to white, two modes their mean
+    assert category_colour("mode 2 FW") == to_hex(MODE_COLOURS[1])
+    assert category_colour("mode 1 BW") == to_hex([(c + 1) / 2 for c in to_rgb(MODE_COLOURS[0])])
+    mean = [(a + b) / 2 for a, b in zip(to_rgb(MODE_COLOURS[0]), to_rgb(MODE_COLOURS[1]), strict=True)]
+    assert category_colour("mode 1 FW+mode 2 FW") == to_hex(mean)
+    assert len({category_colour(n) for n in names}) == len(names)
+    with pytest.raises(InputError, match=r"^category_colour: 'whirl': allowed: a regime category"):
+        category_colour("whirl")
+    # the onsets of such an atlas name its second mode
+    o = onsets(ds, "phase_deg")
+    assert o.attrs["modes"] == "mode 1 FW, mode 2 FW"
+    ax = plot_onsets({"a": o}, "phase_deg").axes[0]
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["whirl onset", "whip onset", "mode 2 FW onset"]
