@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 import rotorlib as rl
-from rotorlib.errors import InputError, RotorFileError
+from rotorlib.errors import InputError, RotorFileError, ValidityWarning
 from rotorlib.parameters import PAPER_SPEED_RANGE, aliases, apply, parameter, parameters, speed_range
 
 JEFFCOTT_NAMES = ["speed", "unbalance[1].me", "unbalance[1].phase_deg",
@@ -94,7 +94,12 @@ def test_applying_a_parameter_changes_exactly_that_value(path):
         if name == "speed":
             continue
         new = p.value + 30.0 if p.units == "degree" else p.value * 1.1 + 1e-6
-        changed = _changed(base, p.apply(base, new))
+        if p.key == "length" and new / base.journals[p.index].diameter > 0.5:  # the Jeffcott's L/D 0.5 -> 0.55
+            with pytest.warns(ValidityWarning, match=r"L/D = 0\.55 is above 0\.5"):
+                variant = p.apply(base, new)
+        else:
+            variant = p.apply(base, new)
+        changed = _changed(base, variant)
         if p.kind == "film":
             want = ("journals", p.index, p.key)
         else:
