@@ -94,7 +94,7 @@ from .description import Rotor, rotor_from_plain
 from .errors import InputError, RotorlibError
 from .landmarks import involving, landmarks
 from .newmark import CONTACT_ECCENTRICITY, NewmarkScheme
-from .parameters import apply, film_name, parameter
+from .parameters import apply, film_name, named_at_rest, parameter
 from .regimes import CATEGORIES, DECAY_FRACTION, KINDS, Regime, RegimeRow
 from .signal import component_sort_key
 from .sweeps import MIN_REVOLUTIONS, Sweep, sweep
@@ -727,7 +727,7 @@ class Study:
         fn_ref = fn_ref or [math.nan, math.nan]
         # one rule for the whole study (its variants differ in values the rule does not read); none computed yet:
         # the rule a sweep of the rotor itself follows
-        by_modes = "modes" in rules if rules else not _named_at_rest(self.rotor)
+        by_modes = "modes" in rules if rules else not named_at_rest(self.rotor)
         legend = _category_legend(strings["category"], by_modes)
         ints["category"] = np.vectorize(lambda c: legend.index(c) - 1 if c else -1, otypes=[np.int8])(
             strings.pop("category"))
@@ -820,13 +820,6 @@ class Study:
             Path(tmp).unlink(missing_ok=True)
             raise
         return path
-
-
-def _named_at_rest(rotor: Rotor) -> bool:
-    """The rule of :meth:`rotorlib.sweeps.Sweep.reference_rule` for a rotor: one oil film with a constant spring
-    stand-in (the sweep records fn1 and fn2 at rest) is named by them; any other rotor by its modes at speed."""
-    films = rotor.journals
-    return len(films) == 1 and films[0].spring is not None and not films[0].spring.tabulated
 
 
 def _mode_key(category: str) -> tuple:

@@ -54,6 +54,7 @@ from .parameters import (
     apply,
     film_name,
     is_paper_shape,
+    named_at_rest,
     parameter,
     speed_range,
 )
@@ -475,7 +476,7 @@ def compute_state(
         variant = settings.rotor(rotor)
         run = integrate(variant, settings.speed_rpm, revolutions, steps_per_rev, discard,
                         dofs=_journal_dofs(variant, k), model=model)
-        if _named_at_rest(variant):
+        if named_at_rest(variant):
             fn_ref = reference_frequencies(variant, model)
         else:  # one speed: computed here rather than read from (and written to) the disk cache
             modes = tuple(mode_references(variant, [settings.speed_rpm], model, cache=False).at(0))
@@ -499,14 +500,6 @@ def compute_state(
                              {"integrate": t1 - t0, "classify": time.perf_counter() - t1}, k, modes)
     return ExplorerState(settings, variant, run, regime, spectrum, components, fn_ref, None,
                          {"integrate": t1 - t0, "classify": time.perf_counter() - t1}, k, modes)
-
-
-def _named_at_rest(rotor: Rotor) -> bool:
-    """Whether a sweep of ``rotor`` names its lines by the paper's at-rest fn1 and fn2 (``references="auto"``):
-    one oil film with a constant spring stand-in, as :func:`rotorlib.sweep` records ``fn_ref_hz`` and
-    :meth:`rotorlib.sweeps.Sweep.reference_rule` reads it; otherwise by the rotor's modes at speed."""
-    films = rotor.journals
-    return len(films) == 1 and films[0].spring is not None and not films[0].spring.tabulated
 
 
 def _components_by_modes(spectrum: Spectrum, fr: float, regime: Regime) -> Components:

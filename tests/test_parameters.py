@@ -16,7 +16,7 @@ import pytest
 
 import rotorlib as rl
 from rotorlib.errors import InputError, RotorFileError, ValidityWarning
-from rotorlib.parameters import PAPER_SPEED_RANGE, aliases, apply, parameter, parameters, speed_range
+from rotorlib.parameters import PAPER_SPEED_RANGE, aliases, apply, named_at_rest, parameter, parameters, speed_range
 
 JEFFCOTT_NAMES = ["speed", "unbalance[1].me", "unbalance[1].phase_deg",
                   "journal[A].clearance", "journal[A].viscosity", "journal[A].length",
@@ -179,3 +179,14 @@ def test_a_zero_unbalance_ranges_from_the_others_or_the_balance_grade(rig, jeffc
     mass = sum(p.mass for p in jeffcott.points)
     ref = mass * 2.5e-3 / (7200 * math.pi / 30)
     assert parameter(none, "unbalance[1].me").high == pytest.approx(5 * ref, rel=1e-12)
+
+
+@pytest.mark.filterwarnings("ignore::rotorlib.errors.ValidityWarning")  # Case 2's L/D of 0.71: its own tests
+@pytest.mark.parametrize("path", ["data/rig.toml", "data/case2_muszynska.toml", "data/jeffcott_two_journals.toml",
+                                  "data/compressor.toml"])
+def test_the_naming_rule_is_the_sweeps(path):
+    # named_at_rest (what the explorer and the atlas name their regimes by) reads the description; a sweep's
+    # references="auto" rule reads its record: they must agree (a tiny sweep: its numbers are not what is checked)
+    rotor = rl.load_rotor(path)
+    s = rl.sweep(rotor, [3000.0], revolutions=16, discard=0, steps_per_rev=32, cache=False, progress=False)
+    assert named_at_rest(rotor) == (s.reference_rule() == "at-rest")
