@@ -750,10 +750,12 @@ class Study:
                                                 "(NaN: none, or failed)"}),
             "sub_amplitude": (dims, floats["sub_amplitude"], {"units": "m", "long_name": "its amplitude (larger "
                                                               "of the journal x and y spectra)"}),
-            "fn1_hz": (dims, floats["fn1_hz"], {"units": "Hz", "long_name": "observed first-mode whirl/whip "
-                                                "frequency (NaN: none)"}),
-            "fn2_hz": (dims, floats["fn2_hz"], {"units": "Hz", "long_name": "observed second-mode whirl/whip "
-                                                "frequency (NaN: none)"}),
+            "fn1_hz": (dims, floats["fn1_hz"], {"units": "Hz", "long_name": "line of the mode fn1_mode names (NaN: "
+                                                "none)" if by_modes else "observed first-mode whirl/whip frequency "
+                                                "(NaN: none)"}),
+            "fn2_hz": (dims, floats["fn2_hz"], {"units": "Hz", "long_name": "line of the mode fn2_mode names (NaN: "
+                                                "none)" if by_modes else "observed second-mode whirl/whip frequency "
+                                                "(NaN: none)"}),
             "peak_to_peak": (dims, floats["peak_to_peak"], {"units": "m", "dof": self.dofs[1],
                                                             "long_name": "peak-to-peak of the journal y"}),
             "status": (dims, ints["status"], {"long_name": "integration status (rotorlib.newmark)",

@@ -267,7 +267,8 @@ def plot_quantity_map(ds: Any, var: str, y: str, ax: Axes | None = None, *, y_re
         Colour map and its limits (default: the finite values' range).
     mark_modes
         For a frequency (Hz), mark the reference natural frequencies ``fn1_ref_hz``, ``fn2_ref_hz`` of the
-        dataset's attributes on the colour bar.
+        dataset's attributes on the colour bar (an atlas named by its modes at speed has none: NaN, nothing is
+        marked, its references change with the speed).
     label
         Colour-bar label, before the unit (default: :data:`QUANTITY_LABELS`, else the variable's name).
     no_value
