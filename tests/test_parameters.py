@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 
 import rotorlib as rl
-from rotorlib.errors import InputError, RotorFileError
-from rotorlib.parameters import PAPER_SPEED_RANGE, aliases, apply, parameter, parameters, speed_range
+from rotorlib.errors import InputError, RotorFileError, ValidityWarning
+from rotorlib.parameters import PAPER_SPEED_RANGE, aliases, apply, named_at_rest, parameter, parameters, speed_range
 
 JEFFCOTT_NAMES = ["speed", "unbalance[1].me", "unbalance[1].phase_deg",
                   "journal[A].clearance", "journal[A].viscosity", "journal[A].length",
@@ -94,7 +94,12 @@ def test_applying_a_parameter_changes_exactly_that_value(path):
         if name == "speed":
             continue
         new = p.value + 30.0 if p.units == "degree" else p.value * 1.1 + 1e-6
-        changed = _changed(base, p.apply(base, new))
+        if p.key == "length" and new / base.journals[p.index].diameter > 0.5:  # the Jeffcott's L/D 0.5 -> 0.55
+            with pytest.warns(ValidityWarning, match=r"L/D = 0\.55 is above 0\.5"):
+                variant = p.apply(base, new)
+        else:
+            variant = p.apply(base, new)
+        changed = _changed(base, variant)
         if p.kind == "film":
             want = ("journals", p.index, p.key)
         else:
@@ -116,10 +121,11 @@ def test_aliases_set_every_value_they_stand_for(rig, jeffcott):
 
 
 @pytest.mark.parametrize("name, value, match", [
-    ("journal[A].clearance", 0.0, "with_journal: journal.clearance = 0.0: allowed: a number > 0"),
-    ("journal[B].viscosity", -0.02, "with_journal: journal.viscosity = -0.02: allowed: a number > 0"),
-    ("journal[B].viscosity", float("nan"), "with_journal: journal.viscosity = nan"),
-    ("viscosity", 0.0, "with_journal: journal.viscosity = 0.0: allowed: a number > 0"),
+    # the description names the film refused (several films: journal['A']...)
+    ("journal[A].clearance", 0.0, "with_journal: journal['A'].clearance = 0.0: allowed: a number > 0"),
+    ("journal[B].viscosity", -0.02, "with_journal: journal['B'].viscosity = -0.02: allowed: a number > 0"),
+    ("journal[B].viscosity", float("nan"), "with_journal: journal['B'].viscosity = nan"),
+    ("viscosity", 0.0, "with_journal: journal['A'].viscosity = 0.0: allowed: a number > 0"),  # the first film
     ("unbalance[1].me", -1e-4, "with_unbalance: unbalance[1].me = -0.0001: allowed: a number >= 0"),
     ("unbalance[1].phase_deg", float("inf"), "with_unbalance: unbalance[1].phase_deg = inf"),
 ])
@@ -173,3 +179,14 @@ def test_a_zero_unbalance_ranges_from_the_others_or_the_balance_grade(rig, jeffc
     mass = sum(p.mass for p in jeffcott.points)
     ref = mass * 2.5e-3 / (7200 * math.pi / 30)
     assert parameter(none, "unbalance[1].me").high == pytest.approx(5 * ref, rel=1e-12)
+
+
+@pytest.mark.filterwarnings("ignore::rotorlib.errors.ValidityWarning")  # Case 2's L/D of 0.71: its own tests
+@pytest.mark.parametrize("path", ["data/rig.toml", "data/case2_muszynska.toml", "data/jeffcott_two_journals.toml",
+                                  "data/compressor.toml"])
+def test_the_naming_rule_is_the_sweeps(path):
+    # named_at_rest (what the explorer and the atlas name their regimes by) reads the description; a sweep's
+    # references="auto" rule reads its record: they must agree (a tiny sweep: its numbers are not what is checked)
+    rotor = rl.load_rotor(path)
+    s = rl.sweep(rotor, [3000.0], revolutions=16, discard=0, steps_per_rev=32, cache=False, progress=False)
+    assert named_at_rest(rotor) == (s.reference_rule() == "at-rest")
