@@ -64,7 +64,7 @@ from . import paths
 from .errors import InputError
 from .modal import CampbellResult, ModalResult
 from .newmark import TimeResult
-from .regimes import CATEGORIES, Regime, RegimeRow, classify
+from .regimes import CATEGORIES, Regime, RegimeRow, classify, is_category
 from .response import UnbalanceResponse
 from .signal import Cascade, Components, Spectrum, amplitude_spectrum, cascade, named_components, poincare_points
 from .statics import StaticEquilibrium
@@ -72,10 +72,12 @@ from .sweeps import Sweep
 
 __all__ = [
     "CATEGORY_COLOURS",
+    "DECAYING_COLOUR",
     "DISPLACEMENT_UNIT",
     "DPI",
     "FAILED_STYLE",
     "STYLE",
+    "category_colour",
     "example_sweep",
     "figure_name",
     "plot_amplitude_frequency",
@@ -142,6 +144,36 @@ CATEGORY_COLOURS: dict[str, str] = {
 }
 """One colour per regime category (:attr:`rotorlib.regimes.Regime.category`): stable synchronous
 motion light green, fn1 the colour of mode 1, fn2 that of mode 2, both purple, other grey."""
+
+DECAYING_COLOUR = "#c6dbef"
+"""The colour of a decaying transient (naming by modes): pale blue, apart from every whirl colour."""
+
+
+def category_colour(category: str) -> str:
+    """The colour of a regime category, the paper's (:data:`CATEGORY_COLOURS`) or one of naming by modes.
+
+    ``"decaying"`` is :data:`DECAYING_COLOUR`; a forward (or ``--``) mode ``"mode k FW"`` takes mode k's colour of
+    :data:`MODE_COLOURS`, a backward one ``"mode k BW"`` the k-th from the end, so that the two senses differ; a
+    line of two modes (``"mode 1 FW+mode 2 FW"``) is purple, as ``fn1+fn2``.
+
+    Examples
+    --------
+    >>> [category_colour(c) for c in ("fn1", "mode 1 FW", "mode 1 BW", "mode 1 FW+mode 2 FW", "decaying")]
+    ['#1f77b4', '#1f77b4', '#8c564b', '#9467bd', '#c6dbef']
+    """
+    if category in CATEGORY_COLOURS:
+        return CATEGORY_COLOURS[category]
+    if category == "decaying":
+        return DECAYING_COLOUR
+    if not is_category(category):
+        raise InputError(f"category_colour: category {category!r}: allowed: one of {CATEGORIES}, 'decaying' or a "
+                         "mode label such as 'mode 1 FW'")
+    if "+" in category:
+        return CATEGORY_COLOURS["fn1+fn2"]
+    _, number, sense = category.split()
+    k = int(number)
+    return MODE_COLOURS[-k % len(MODE_COLOURS)] if sense == "BW" else _colour(k)
+
 
 FAILED_STYLE: dict[str, object] = {"marker": "x", "color": "k", "ms": 6, "mew": 1.5, "ls": ""}
 """How a failed speed of a sweep (contact, divergence) is marked."""
@@ -1856,8 +1888,9 @@ def _bands_of(value: Any, label: str, where: str) -> tuple[list[_Band], np.ndarr
         else:
             raise InputError(f"{where}: {label!r} row {k} is a {type(r).__name__}: allowed: RegimeRow or a Table 5 "
                              "dict")
-        if cat not in CATEGORIES:
-            raise InputError(f"{where}: {label!r} row {k} has category {cat!r}: allowed: one of {CATEGORIES}")
+        if not is_category(cat):
+            raise InputError(f"{where}: {label!r} row {k} has category {cat!r}: allowed: one of {CATEGORIES}, "
+                             "'decaying' or a mode label such as 'mode 1 FW'")
         if not (np.isfinite(lo) and np.isfinite(hi) and lo <= hi):
             raise InputError(f"{where}: {label!r} row {k} runs from {lo:g} to {hi:g} rev/min: allowed: from <= to")
         bands.append(_Band(lo, hi, cat))
@@ -1947,11 +1980,14 @@ def plot_regime_bands(
         fig = ax.figure
     used: set[str] = set()
     any_failed = False
+    # the paper's categories in their order, then "decaying" and the mode labels of naming by modes
+    named = sorted({b.category for _, bands, _ in charts for b in bands} - {*CATEGORIES, "decaying"})
+    categories = [*CATEGORIES, "decaying", *named]
     for r, (_, bands, failed) in enumerate(charts):
-        for cat in CATEGORIES:
+        for cat in categories:
             spans = [(b.lo, b.hi - b.lo) for b in bands if b.category == cat]
             if spans:
-                ax.broken_barh(spans, (r - height / 2, height), facecolors=CATEGORY_COLOURS[cat], edgecolor="white",
+                ax.broken_barh(spans, (r - height / 2, height), facecolors=category_colour(cat), edgecolor="white",
                                linewidth=0.6)
                 used.add(cat)
         if len(failed):
@@ -1971,7 +2007,7 @@ def plot_regime_bands(
             raise InputError(f"{where}: speed_range = {speed_range!r}: allowed: low < high")
         ax.set_xlim(lo, hi)
     ax.set_xlabel("Speed (rev/min)")
-    handles = [Patch(facecolor=CATEGORY_COLOURS[c], label=c) for c in CATEGORIES if c in used]
+    handles = [Patch(facecolor=category_colour(c), label=c) for c in categories if c in used]
     if any_failed:
         handles.append(Line2D([], [], label=FAILED_LABEL, **FAILED_STYLE))
     _legend(ax, handles, legend)

@@ -484,6 +484,26 @@ def test_regime_bands_of_a_sweep_do_not_bridge_a_failed_speed(rig):
     assert row == [(1000.0, 1125.0, colour), (1375.0, 1500.0, colour)]
 
 
+def test_regime_bands_of_categories_named_by_modes():
+    # naming by modes (any rotor): "decaying" and mode labels are drawn, each sense of a mode number in its own
+    # colour, the paper's categories first in the legend
+    rows = [RegimeRow(5000.0, 7400.0, "synchronous", ("period-1",), ("fr",), 7, 400.0),
+            RegimeRow(7800.0, 7800.0, "decaying", ("period-1",), ("fr", "fn1"), 1, 400.0),
+            RegimeRow(8200.0, 8600.0, "mode 1 FW", ("quasi-periodic",), ("fr", "fn1"), 2, 400.0),
+            RegimeRow(9000.0, 9800.0, "mode 1 BW", ("quasi-periodic",), ("fn1",), 3, 400.0)]
+    ax = P.plot_regime_bands({"two films": rows}).axes[0]
+    (row,) = _band_colours(ax).values()
+    colours = [c for _, _, c in row]
+    assert colours == [P.CATEGORY_COLOURS["synchronous"], P.DECAYING_COLOUR, P.MODE_COLOURS[0], P.MODE_COLOURS[-1]]
+    assert len(set(colours)) == 4
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["synchronous", "decaying", "mode 1 BW",
+                                                                   "mode 1 FW"]
+    assert P.category_colour("mode 2 FW+mode 3 FW") == P.CATEGORY_COLOURS["fn1+fn2"]
+    with pytest.raises(InputError, match="category 'whirl'") as e:
+        P.category_colour("whirl")
+    one_line(e)
+
+
 def test_regime_bands_bad_inputs():
     row = RegimeRow(600.0, 1000.0, "whirl", ("period-1",), ("fr",), 3, 200.0)
     for bad, match in [({}, "non-empty mapping"), ({"x": [row]}, "category 'whirl'"), ({"x": []}, "has no rows"),
