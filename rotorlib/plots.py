@@ -55,7 +55,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib import patheffects
 from matplotlib.axes import Axes
-from matplotlib.colors import LogNorm, Normalize
+from matplotlib.colors import LogNorm, Normalize, to_hex, to_rgb
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Arc, Circle, Patch
@@ -145,34 +145,36 @@ CATEGORY_COLOURS: dict[str, str] = {
 """One colour per regime category (:attr:`rotorlib.regimes.Regime.category`): stable synchronous
 motion light green, fn1 the colour of mode 1, fn2 that of mode 2, both purple, other grey."""
 
-DECAYING_COLOUR = "#c6dbef"
-"""The colour of a decaying transient (naming by modes): pale blue, apart from every whirl colour."""
+DECAYING_COLOUR = "#fdd0a2"
+"""A decaying transient (naming by modes): light orange, between the synchronous green and a whirl's colour."""
 
 
 def category_colour(category: str) -> str:
-    """The colour of a regime category, the paper's (:data:`CATEGORY_COLOURS`) or one of naming by modes.
+    """The colour of a regime category (:attr:`rotorlib.regimes.Regime.category`), as a hex string: the one rule of
+    every figure (regime bands here, atlas maps in :mod:`rotorlib.plots_atlas`).
 
-    ``"decaying"`` is :data:`DECAYING_COLOUR`; a forward (or ``--``) mode ``"mode k FW"`` takes mode k's colour of
-    :data:`MODE_COLOURS`, a backward one ``"mode k BW"`` the k-th from the end, so that the two senses differ; a
-    line of two modes (``"mode 1 FW+mode 2 FW"``) is purple, as ``fn1+fn2``.
+    The paper's categories take :data:`CATEGORY_COLOURS`; ``decaying`` :data:`DECAYING_COLOUR`; a mode its number's
+    colour (:data:`MODE_COLOURS`: mode k FW the k-th), a backward mode that colour half-way to white, and two modes
+    together the mean of their colours.
 
     Examples
     --------
-    >>> [category_colour(c) for c in ("fn1", "mode 1 FW", "mode 1 BW", "mode 1 FW+mode 2 FW", "decaying")]
-    ['#1f77b4', '#1f77b4', '#8c564b', '#9467bd', '#c6dbef']
+    >>> category_colour("fn1"), category_colour("mode 1 FW"), category_colour("mode 1 BW")
+    ('#1f77b4', '#1f77b4', '#8fbbda')
     """
+    if not is_category(category):
+        raise InputError(f"category_colour: {category!r}: allowed: a regime category (one of {CATEGORIES}, "
+                         "'decaying' or a mode label such as 'mode 1 FW'; rotorlib.regimes.is_category)")
     if category in CATEGORY_COLOURS:
-        return CATEGORY_COLOURS[category]
+        return to_hex(CATEGORY_COLOURS[category])
     if category == "decaying":
         return DECAYING_COLOUR
-    if not is_category(category):
-        raise InputError(f"category_colour: category {category!r}: allowed: one of {CATEGORIES}, 'decaying' or a "
-                         "mode label such as 'mode 1 FW'")
-    if "+" in category:
-        return CATEGORY_COLOURS["fn1+fn2"]
-    _, number, sense = category.split()
-    k = int(number)
-    return MODE_COLOURS[-k % len(MODE_COLOURS)] if sense == "BW" else _colour(k)
+    rgbs = []
+    for mode in category.split("+"):
+        _, k, sense = mode.split()
+        rgb = np.array(to_rgb(MODE_COLOURS[(int(k) - 1) % len(MODE_COLOURS)]))
+        rgbs.append(0.5 * (rgb + 1.0) if sense == "BW" else rgb)
+    return to_hex(np.mean(rgbs, axis=0))
 
 
 FAILED_STYLE: dict[str, object] = {"marker": "x", "color": "k", "ms": 6, "mew": 1.5, "ls": ""}

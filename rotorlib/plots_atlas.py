@@ -6,8 +6,8 @@ Each function takes a dataset of :meth:`rotorlib.atlas.Study.dataset` (or the on
 on x and one other axis of the atlas on y (the disc-2 phase, the unbalance magnitude...); cells are centred on the
 computed points and end midway between them. As in every figure of the project, categories take
 :data:`rotorlib.plots.CATEGORY_COLOURS` (the categories of an atlas named by its modes at speed, ``mode 1 FW``...,
-``decaying``: :func:`category_colour`), displacements are in µm and failed points (contact, divergence) are marked
-with black crosses and named in the legend, never left as silent gaps.
+``decaying``: :func:`rotorlib.plots.category_colour`), displacements are in µm and failed points (contact,
+divergence) are marked with black crosses and named in the legend, never left as silent gaps.
 
 Contents
 --------
@@ -17,8 +17,6 @@ Contents
     One numerical variable at every point: the dominant subsynchronous frequency, the peak-to-peak amplitude.
 :func:`plot_onsets`
     Whirl, whip and second-mode onset speeds against a parameter.
-:func:`category_colour`
-    The colour of any regime category.
 """
 
 from __future__ import annotations
@@ -29,25 +27,24 @@ from typing import Any
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
-from matplotlib.colors import BoundaryNorm, ListedColormap, LogNorm, Normalize, to_hex, to_rgb
+from matplotlib.colors import BoundaryNorm, ListedColormap, LogNorm, Normalize
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
 from .errors import InputError
 from .plots import (
-    CATEGORY_COLOURS,
     DISPLACEMENT_UNIT,
     FAILED_LABEL,
     FAILED_STYLE,
     MODE_COLOURS,
     _styled,
+    category_colour,
     subplots,
 )
-from .regimes import CATEGORIES, is_category
+from .regimes import CATEGORIES
 
-__all__ = ["DECAYING_COLOUR", "category_colour", "example_atlas", "plot_category_map", "plot_onsets",
-           "plot_quantity_map"]
+__all__ = ["example_atlas", "plot_category_map", "plot_onsets", "plot_quantity_map"]
 
 AXIS_LABELS = {
     "phase_deg": "Phase of disc 2's unbalance (deg)",
@@ -67,9 +64,6 @@ QUANTITY_LABELS = {
 }
 """Colour-bar label of each variable of an atlas (its unit is added)."""
 
-DECAYING_COLOUR = "#fdd0a2"
-"""A decaying transient (naming by modes): light orange, between the synchronous green and a whirl's colour."""
-
 NO_VALUE_COLOUR = "#f2f2f2"
 """Cells without a value (no subsynchronous line, no regime)."""
 
@@ -84,32 +78,6 @@ ONSET_STYLES = {
 
 _MARKERS = ("o", "s", "^", "D", "v")
 _UM = 1e6  # m -> µm
-
-
-def category_colour(category: str) -> str:
-    """The colour of a regime category (:attr:`rotorlib.regimes.Regime.category`), as a hex string.
-
-    The paper's categories take :data:`rotorlib.plots.CATEGORY_COLOURS`; ``decaying`` :data:`DECAYING_COLOUR`; a
-    mode its number's colour (:data:`rotorlib.plots.MODE_COLOURS`: mode k FW the k-th), a backward mode that colour
-    half-way to white, and two modes together the mean of their colours.
-
-    Examples
-    --------
-    >>> category_colour("fn1"), category_colour("mode 1 FW"), category_colour("mode 1 BW")
-    ('#1f77b4', '#1f77b4', '#8fbbda')
-    """
-    if not is_category(category):
-        raise InputError(f"category_colour: {category!r}: allowed: a regime category (rotorlib.regimes.is_category)")
-    if category in CATEGORY_COLOURS:
-        return to_hex(CATEGORY_COLOURS[category])
-    if category == "decaying":
-        return DECAYING_COLOUR
-    rgbs = []
-    for mode in category.split("+"):
-        _, k, sense = mode.split()
-        rgb = np.array(to_rgb(MODE_COLOURS[(int(k) - 1) % len(MODE_COLOURS)]))
-        rgbs.append(0.5 * (rgb + 1.0) if sense == "BW" else rgb)
-    return to_hex(np.mean(rgbs, axis=0))
 
 
 def _categories(da: Any) -> list[str]:

@@ -494,12 +494,12 @@ def test_regime_bands_of_categories_named_by_modes():
     ax = P.plot_regime_bands({"two films": rows}).axes[0]
     (row,) = _band_colours(ax).values()
     colours = [c for _, _, c in row]
-    assert colours == [P.CATEGORY_COLOURS["synchronous"], P.DECAYING_COLOUR, P.MODE_COLOURS[0], P.MODE_COLOURS[-1]]
+    assert colours == [P.CATEGORY_COLOURS["synchronous"], P.DECAYING_COLOUR, P.MODE_COLOURS[0],
+                       P.category_colour("mode 1 BW")]
     assert len(set(colours)) == 4
     assert [t.get_text() for t in ax.get_legend().get_texts()] == ["synchronous", "decaying", "mode 1 BW",
                                                                    "mode 1 FW"]
-    assert P.category_colour("mode 2 FW+mode 3 FW") == P.CATEGORY_COLOURS["fn1+fn2"]
-    with pytest.raises(InputError, match="category 'whirl'") as e:
+    with pytest.raises(InputError, match="category_colour: 'whirl'") as e:
         P.category_colour("whirl")
     one_line(e)
 

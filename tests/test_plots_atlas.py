@@ -19,8 +19,8 @@ from matplotlib.colors import LogNorm, to_hex, to_rgb
 
 from rotorlib.atlas import onsets
 from rotorlib.errors import InputError
-from rotorlib.plots import CATEGORY_COLOURS, FAILED_LABEL, MODE_COLOURS
-from rotorlib.plots_atlas import category_colour, example_atlas, plot_category_map, plot_onsets, plot_quantity_map
+from rotorlib.plots import CATEGORY_COLOURS, FAILED_LABEL, MODE_COLOURS, category_colour
+from rotorlib.plots_atlas import example_atlas, plot_category_map, plot_onsets, plot_quantity_map
 from rotorlib.regimes import CATEGORIES
 
 
