@@ -51,6 +51,7 @@ __all__ = [
     "CATEGORIES",
     "DECAY_FRACTION",
     "KINDS",
+    "UNSTABLE_BAND",
     "ModeLine",
     "Onset",
     "Regime",
@@ -78,6 +79,13 @@ by a few per cent). Transients measure below: the Jeffcott's at 4,150-4,300 rev/
 threshold (4,321 rev/min), keep 0.34-0.90 (rates -1.5 to -0.15 1/s, tending to 0 at the threshold as the linear
 growth rate does), the rig's second-mode lines of the second loading condition at 12,000-13,000 rev/min 0.46-0.70
 (tests/test_any_rotor_sweeps.py)."""
+
+UNSTABLE_BAND = 1.25
+"""How far (frequency ratio) a line may sit from an unstable mode and still be named by it before a nearer stable
+mode: a whirl limit cycle's frequency drifts from the linear mode's as it grows (measured, 200 + 100 revolutions:
+the Jeffcott rotor's by up to 6 % over 4,350-5,000 rev/min, data/compressor.toml's by up to 10 % over 7,700-9,400
+rev/min, where its whirl stays locked at half the running speed while the mode's frequency rises more slowly); a
+quarter keeps a margin over that."""
 
 _MODE = r"mode \d+ (?:FW|BW|--)"
 _MODE_CATEGORY = re.compile(rf"{_MODE}(?:\+{_MODE})?")
@@ -304,7 +312,8 @@ def classify(
     :meth:`rotorlib.sweeps.ModeReferences.at`): the strongest non-synchronous line belongs to the
     nearest mode (ratio of frequencies closest to 1) of its own whirl sense (forward when ``x + i y``
     turns as ``exp(+i 2 pi f t)`` at it, from the Hann-windowed record; any mode if none has that
-    sense); a second mode is the strongest other non-synchronous line that is no combination
+    sense), an unstable mode (positive real part) within :data:`UNSTABLE_BAND` first: the mode it grew
+    out of; a second mode is the strongest other non-synchronous line that is no combination
     ``a fr + k f_1`` (``|a| + |k| <= 5``) of the first and belongs to another mode. The two lines are
     the bases ``fn1`` (the lower mode) and ``fn2`` of the names (:func:`rotorlib.signal.name_peaks`),
     and :attr:`Regime.mode_labels` says which modes they are.
@@ -522,7 +531,13 @@ def _mode_components(top: Spectrum, sig: np.ndarray, N: int, fr: float, modes: l
     def mode_of(p) -> ModeLine | None:
         sense = _whirl_sense(sig, N, fr, p.freq_hz)
         same = [m for m in modes if sense is None or m.whirl in (sense, "--")] or modes
-        return min(same, key=lambda m: abs(np.log(p.freq_hz / m.freq_hz))) if same else None
+        # a self-excited line grows out of a mode that is unstable at this speed, and its limit cycle's frequency
+        # drifts from that mode's with the amplitude (the Jeffcott rotor's whirl: 36.9 Hz at the threshold, 38.3 Hz
+        # 280 rev/min above it, nearer its heavily damped second forward mode at 39.4 Hz): an unstable mode within
+        # UNSTABLE_BAND names the line before a nearer stable one
+        near_unstable = [m for m in same if m.real > 0 and abs(np.log(p.freq_hz / m.freq_hz)) <= np.log(UNSTABLE_BAND)]
+        pool = near_unstable or same
+        return min(pool, key=lambda m: abs(np.log(p.freq_hz / m.freq_hz))) if pool else None
 
     def explained(f: float, f0: float) -> bool:
         return any(abs(f - (a * fr + k * f0)) <= tol for k in range(-5, 6) if k

@@ -322,11 +322,21 @@ def test_jeffcott_sweep_onset_agrees_with_its_linear_threshold(jeffcott_sweep):
     first = whirl[0]
     assert abs(first - th.speed_rpm) / th.speed_rpm < 0.03
     assert all(s in whirl for s in sw.speeds_rpm if s > first)  # it stays whirling above the onset
+    # ... in the mode that turned unstable, though the limit cycle's frequency drifts towards the (heavily damped)
+    # second forward mode's: 38.3 Hz at 4,600 rev/min, mode 1 FW 37.0 Hz, mode 2 FW 39.4 Hz (regimes.UNSTABLE_BAND)
+    assert {r.category for s, r in zip(sw.speeds_rpm, regimes, strict=True) if s in whirl} == {"mode 1 FW"}
     below = [r for s, r in zip(sw.speeds_rpm, regimes, strict=True) if 4100 < s < th.speed_rpm]
     assert below and all(r.category == "decaying" and r.growth_rate < 0 for r in below)
     rates = [r.growth_rate for s, r in zip(sw.speeds_rpm, regimes, strict=True) if 4100 < s < 4450]
     cross = crossings([s for s in sw.speeds_rpm if 4100 < s < 4450], rates, "up")
     assert len(cross) == 1 and abs(cross[0] - th.speed_rpm) / th.speed_rpm < 0.005  # measured 0.05 %
+    # and below the threshold the measured decay is the linear mode's: at 4,300 rev/min -0.15 1/s against its real
+    # part -0.18 1/s (the whole record's rate: the transient still holds other components early on)
+    from rotorlib.sweeps import mode_references
+
+    i = sw.index(4300.0)
+    (m1,) = [m for m in mode_references(rotor, [4300.0]).at(0) if m.label == "mode 1 FW"]
+    assert regimes[i].growth_rate == pytest.approx(m1.real, abs=0.1)
 
 
 def test_jeffcott_whirl_is_the_threshold_mode_and_both_journals_move_alike(jeffcott_sweep):
