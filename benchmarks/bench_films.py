@@ -114,8 +114,9 @@ def main() -> None:
         r2 = time_sweep(two, speeds, revolutions, repeats)
         r1 = time_sweep(one, speeds, revolutions, repeats)
         ratio = r2["ns_per_speed_step"] / r1["ns_per_speed_step"]
-        # the film evaluations' share of the one-film step: with share s, two films cost at least 1 + s times one
-        share = r1["newton_mean"] * eval_ns / r1["ns_per_speed_step"]
+        # the film evaluations' share of the one-film step (a thread's time per speed-step is the wall time per
+        # speed-step times the threads the speeds run on): with share s, two films cost at least 1 + s times one
+        share = r1["newton_mean"] * eval_ns / (r1["ns_per_speed_step"] * numba.get_num_threads())
         rows.append({"model": "lmm" if elements is None else f"fem, {elements} elements per section",
                      "n_dof": r1["n_dof"], "two_films": r2, "one_film": r1, "ratio": round(ratio, 3),
                      "film_evaluations_share_of_one_film_step": round(share, 3),

@@ -120,10 +120,14 @@ def _kernel(P, wc, ws, wg, Q, state0, g_init, dtau, coef, n_steps, n_skip, rec_i
             ss = s_t + a3 * s_old
             c_old = c_t
             s_old = s_t
+            # one film: its force in locals for the loop (from the array, every row would reload it: the compiler
+            # cannot tell that un does not alias g)
+            g0 = g[0] if m == 1 else 0.0
+            g1 = g[1] if m == 1 else 0.0
             for i in range(n):
                 acc = wc[s, i] * cc + ws[s, i] * ss + (1.0 + a3) * wg[s, i]
                 if m == 1:
-                    acc += a3 * (Q[s, i, 0] * g[0] + Q[s, i, 1] * g[1])
+                    acc += a3 * (Q[s, i, 0] * g0 + Q[s, i, 1] * g1)
                 else:
                     for c in range(k2):
                         acc += a3 * Q[s, i, c] * g[c]
