@@ -44,7 +44,8 @@ test: lint unit notebooks portable test-browser
 # The checks whose numbers round-off can move (eigenvalue filters, the least-change fit, chaotic run-ups), again
 # with numba compiling for another CPU (generic x86-64: no AVX, no FMA) into an empty numba cache, and with an
 # empty result cache so that every number is recomputed; see CONTRIBUTING.md, "Portable numbers".
-PORTABLE_TESTS := tests/test_modal.py tests/test_calibrate.py tests/test_stability.py
+PORTABLE_TESTS := tests/test_modal.py tests/test_calibrate.py tests/test_stability.py tests/test_any_rotor_time.py \
+	tests/test_any_rotor_sweeps.py
 PORTABLE_NOTEBOOKS := notebooks/01_model-derivation.ipynb notebooks/10_run-up.ipynb
 PORTABLE_CPU ?= generic
 portable: venv
