@@ -10,8 +10,9 @@ same revolutions, best of ``--repeat`` runs, after a warm-up run that compiles.
 
 Printed: one JSON line of figures, then one PASS/FAIL line per model size against the target (two films at most
 1.5x one film per speed-step). Two films take twice the film evaluations of one (each Newton iteration evaluates
-every film): where those dominate the step (a small model), the ratio tends to 2 whatever the implementation; the
-JSON line gives the film evaluations' share so that the bound can be read off.
+every film): where those dominate the step (a small model), the ratio tends to 2. The JSON line gives the share of
+the one-film step the evaluations take at their throughput (a tight loop of independent calls), a floor: inside
+the Newton iteration each evaluation waits for the one before, so it costs its latency, about twice that.
 
     python benchmarks/bench_films.py            # 64 speeds x 300 revolutions x 128 steps per size
     python benchmarks/bench_films.py --quick    # a small version (target not assessed)
@@ -120,7 +121,7 @@ def main() -> None:
         rows.append({"model": "lmm" if elements is None else f"fem, {elements} elements per section",
                      "n_dof": r1["n_dof"], "two_films": r2, "one_film": r1, "ratio": round(ratio, 3),
                      "film_evaluations_share_of_one_film_step": round(share, 3),
-                     "ratio_bound_from_evaluations": round(1 + share, 3)})
+                     "ratio_floor_from_evaluation_throughput": round(1 + share, 3)})
     print(json.dumps({"sizes": rows, "film_evaluation_ns": round(eval_ns, 1), "speeds": n_speeds,
                       "revolutions": revolutions, "steps_per_rev": 128, "threads": numba.get_num_threads(),
                       "machine": _common.machine_load()}))
@@ -129,8 +130,9 @@ def main() -> None:
         if opt.quick:
             print(f"QUICK: {head} (target <= {TARGET_RATIO} assessed only in the full run)")
         else:
+            floor = row["ratio_floor_from_evaluation_throughput"]
             print(("PASS" if row["ratio"] <= TARGET_RATIO else "FAIL") + f": {head} (target <= {TARGET_RATIO}; "
-                  f"the film evaluations alone bound it below by {row['ratio_bound_from_evaluations']:.2f})")
+                  f"the film evaluations at their throughput alone: {floor:.2f})")
 
 
 if __name__ == "__main__":
