@@ -54,13 +54,12 @@ from .parameters import (
     apply,
     film_name,
     is_paper_shape,
-    named_at_rest,
     parameter,
     speed_range,
 )
 from .regimes import ModeLine, Regime, classify
 from .signal import Components, Spectrum, amplitude_spectrum, find_peaks, name_peaks, named_components
-from .sweeps import Sweep, mode_references, reference_frequencies, sweep
+from .sweeps import Sweep, mode_references, named_at_rest, reference_frequencies, sweep
 
 if TYPE_CHECKING:  # the numerics never import matplotlib
     from matplotlib.figure import Figure

@@ -26,10 +26,11 @@ import math
 import numba
 import numpy as np
 
+from .bearings import film_model
 from .bearings.compiled import film_force_jac
 
 __all__ = ["CONTACT_ECCENTRICITY", "NEWTON_MAXITER", "NEWTON_TOL", "STATUS_CONTACT", "STATUS_NEWTON",
-           "STATUS_NONFINITE", "STATUS_OK", "films_step", "wall_limit"]
+           "STATUS_NONFINITE", "STATUS_OK", "film_arrays", "films_step", "wall_limit"]
 
 STATUS_OK, STATUS_CONTACT, STATUS_NEWTON, STATUS_NONFINITE = 0, 1, 2, 3
 # Newton stops when its step on the journal position is below this (units of c); convergence is quadratic, so the
@@ -52,6 +53,28 @@ NEWTON_MAXITER = 50
 # limit leaves it a margin of 0.039 c (its film five times the limit's), the atlas's 0.970 one of 0.020 c (9 um),
 # while a film of 1 um (e/c = 0.9967) is contact.
 CONTACT_ECCENTRICITY = 0.99
+
+
+def film_arrays(model) -> tuple[float, np.ndarray, np.ndarray, np.ndarray]:
+    """What every integrator hands the compiled step about a model's oil films (module docstring).
+
+    Returns ``c_ref`` (the first film's clearance, 1.0 without films: displacements are over it), ``fdofs``
+    ``(m, 2)`` each film's x and y DOF, ``rho`` ``(m,)`` = ``c_ref / c_j`` and ``kinds`` ``(m,)`` the film models'
+    ``kernel_id``.
+
+    Examples
+    --------
+    >>> from rotorlib import build_model, load_rotor
+    >>> c, fdofs, rho, kinds = film_arrays(build_model(load_rotor("data/jeffcott_two_journals.toml")))
+    >>> c, fdofs.tolist(), rho.tolist(), kinds.tolist()
+    (5e-05, [[0, 6], [4, 10]], [1.0, 1.0], [0, 0])
+    """
+    films = model.films
+    c = films[0].clearance if films else 1.0
+    fdofs = np.array(model.film_dofs(), dtype=np.int64).reshape(len(films), 2)
+    rho = np.array([c / j.clearance for j in films])
+    kinds = np.array([film_model(j.model).kernel_id for j in films], dtype=np.int64)
+    return c, fdofs, rho, kinds
 
 
 def wall_limit(contact_eccentricity: float) -> float:

@@ -38,6 +38,7 @@ from .filmstep import (
     STATUS_NEWTON,
     STATUS_NONFINITE,
     STATUS_OK,
+    film_arrays,
     films_step,
     wall_limit,
 )
@@ -346,7 +347,7 @@ def integrate_batch(
 
     films = model.films
     m_f = len(films)
-    c = films[0].clearance if films else 1.0  # the reference clearance: u = q / c
+    c, fdofs, rho, kinds = film_arrays(model)  # u = q / c, c the first film's clearance
     omega = speeds * np.pi / 30
     Fc, Fs = model.unbalance_force()
     Fg = model.static_force()
@@ -370,9 +371,6 @@ def integrate_batch(
     ], axis=2)
     W = np.linalg.solve(Kstar, forcing)
     wc, ws, wg = (np.ascontiguousarray(W[:, :, i]) for i in range(3))
-    fdofs = np.array(model.film_dofs(), dtype=np.int64).reshape(m_f, 2)
-    rho = np.array([c / j.clearance for j in films])
-    kinds = np.array([film_model(j.model).kernel_id for j in films], dtype=np.int64)
     Q = np.zeros((n_s, n, 2 * m_f))
     if films:
         B = np.zeros((n, 2 * m_f))

@@ -59,7 +59,7 @@ from .description import Rotor
 from .errors import InputError, RotorlibError
 
 __all__ = ["PAPER_DEFAULT_SPEED_RPM", "PAPER_SPEED_RANGE", "Parameter", "aliases", "apply", "film_name",
-           "is_paper_shape", "named_at_rest", "parameter", "parameters", "speed_range"]
+           "is_paper_shape", "parameter", "parameters", "speed_range"]
 
 PAPER_SPEED_RANGE = (600.0, 16000.0)
 """The speeds of the paper's sweeps (Sect. 4), rev/min: the range of a rotor of the paper's shape."""
@@ -176,23 +176,6 @@ class Parameter:
 def is_paper_shape(rotor: Rotor) -> bool:
     """One oil film and two unbalances: the rig's shape, whose explorer and atlas keep the paper's layout."""
     return len(rotor.journals) == 1 and len(rotor.unbalances) == 2
-
-
-def named_at_rest(rotor: Rotor) -> bool:
-    """Whether a sweep of ``rotor`` names its motion by the paper's fn1 and fn2 at rest (``references="auto"``).
-
-    The rule of :meth:`rotorlib.sweeps.Sweep.reference_rule`, read off the description instead of a sweep's record:
-    one oil film with a constant spring stand-in (:func:`rotorlib.sweep` records fn1 and fn2 at rest for it); any
-    other rotor is named by its own modes at each speed. The explorer and the atlas name their regimes so.
-
-    Examples
-    --------
-    >>> from rotorlib import load_rotor
-    >>> named_at_rest(load_rotor("data/rig.toml")), named_at_rest(load_rotor("data/jeffcott_two_journals.toml"))
-    (True, False)
-    """
-    films = rotor.journals
-    return len(films) == 1 and films[0].spring is not None and not films[0].spring.tabulated
 
 
 def film_name(rotor: Rotor, i: int) -> str:

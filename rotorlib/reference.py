@@ -18,6 +18,7 @@ from .bearings import film_model
 from .bearings.compiled import film_force_jac
 from .description import Rotor
 from .errors import ContactError, DivergenceError
+from .filmstep import film_arrays
 from .model import LinearModel, build_model
 from .newmark import TimeResult, _check_common, _default_dofs, _initial_states
 
@@ -84,7 +85,7 @@ def integrate_ivp(
     n = m.n_dof
     omega = speeds[0] * np.pi / 30
     films = m.films
-    c = films[0].clearance if films else 1.0
+    c, fdofs, rho, kinds = film_arrays(m)
     speed = float(speeds[0])
     Mp = omega**2 * m.M
     Cp = omega * (omega * m.J + m.C_at(speed))
@@ -93,9 +94,6 @@ def integrate_ivp(
     A_K, A_C = Minv @ m.K_at(speed), Minv @ Cp
     fc, fs = Minv @ (omega**2 * Fc / c), Minv @ (omega**2 * Fs / c)
     fg = Minv @ (m.static_force() / c)
-    fdofs = np.array(m.film_dofs(), dtype=np.int64).reshape(len(films), 2)
-    rho = np.array([c / j.clearance for j in films])
-    kinds = np.array([film_model(j.model).kernel_id for j in films], dtype=np.int64)
     qb = np.zeros((n, 2 * len(films)))
     for j, jb in enumerate(films):
         qb[:, 2 * j:2 * j + 2] = Minv[:, list(fdofs[j])] * film_model(jb.model).scale(jb, omega) / c

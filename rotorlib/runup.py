@@ -68,6 +68,7 @@ from .filmstep import (
     STATUS_NEWTON,
     STATUS_NONFINITE,
     STATUS_OK,
+    film_arrays,
     films_step,
     wall_limit,
 )
@@ -682,10 +683,7 @@ def _run(m, models, profiles, N, fs, dofs, rec_idx, scheme, initial, offset, e_c
     n_runs = len(profiles)
     films = m.films
     nf = len(films)
-    c = films[0].clearance if films else 1.0  # the reference clearance: u = q / c
-    fdofs = np.array(m.film_dofs(), dtype=np.int64).reshape(nf, 2)
-    rho = np.array([c / j.clearance for j in films])
-    kinds = np.array([film_model(j.model).kernel_id for j in films], dtype=np.int64)
+    c, fdofs, rho, kinds = film_arrays(m)  # u = q / c, c the first film's clearance
     # sigma per rad/s over c (a film's force scale grows with the spin speed: the bearing contract)
     sig_w = np.array([film_model(j.model).scale(j, 1.0) / c for j in films])
     tb_dofs, tb_w, tb_coef = _tabulated(m, profiles)

@@ -49,7 +49,7 @@ from .regimes import ModeLine, Regime, RegimeRow, classify, regime_table
 from .signal import Cascade, cascade, peak_to_peak
 
 __all__ = ["LOADING_CONDITIONS", "MIN_REVOLUTIONS", "REFERENCES", "ModeReferences", "Sweep", "loading_condition",
-           "mode_references", "reference_frequencies", "require_two_disc_rotor", "sweep"]
+           "mode_references", "named_at_rest", "reference_frequencies", "require_two_disc_rotor", "sweep"]
 
 # Spectra and Poincare sections need this many recorded revolutions: a resolution of fr/16 still separates
 # half-speed whirl (0.42-0.5 fr) from fr by 8 bins, and 16 Poincare points test a period up to 5 (the classifier
@@ -642,6 +642,23 @@ def sweep(
                 inputs, fn_ref)
     out.stored = write_entry(path, out.save)
     return out
+
+
+def named_at_rest(rotor: Rotor) -> bool:
+    """Whether a sweep of ``rotor`` names its motion by the paper's fn1 and fn2 at rest (``references="auto"``).
+
+    The rule of :meth:`Sweep.reference_rule`, read off the description instead of a sweep's record: one oil film
+    with a constant spring stand-in (:func:`sweep` records fn1 and fn2 at rest for it); any other rotor is named by
+    its own modes at each speed. The explorer and the atlas name their regimes so.
+
+    Examples
+    --------
+    >>> from rotorlib import load_rotor
+    >>> named_at_rest(load_rotor("data/rig.toml")), named_at_rest(load_rotor("data/jeffcott_two_journals.toml"))
+    (True, False)
+    """
+    films = rotor.journals
+    return len(films) == 1 and films[0].spring is not None and not films[0].spring.tabulated
 
 
 def reference_frequencies(rotor: Rotor, model: str = "lmm") -> tuple[float, float]:

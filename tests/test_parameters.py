@@ -16,7 +16,8 @@ import pytest
 
 import rotorlib as rl
 from rotorlib.errors import InputError, RotorFileError, ValidityWarning
-from rotorlib.parameters import PAPER_SPEED_RANGE, aliases, apply, named_at_rest, parameter, parameters, speed_range
+from rotorlib.parameters import PAPER_SPEED_RANGE, aliases, apply, parameter, parameters, speed_range
+from rotorlib.sweeps import named_at_rest
 
 JEFFCOTT_NAMES = ["speed", "unbalance[1].me", "unbalance[1].phase_deg",
                   "journal[A].clearance", "journal[A].viscosity", "journal[A].length",

@@ -416,8 +416,7 @@ def linear_coefficients(x, y) -> tuple[np.ndarray, np.ndarray]:
     >>> (k / np.pi).round(12).tolist(), (c / np.pi).round(12).tolist()
     ([[0.0, 1.0], [-1.0, 0.0]], [[2.0, 0.0], [0.0, 2.0]])
     """
-    _, J = capone_jacobian(x, y, 0.0, 0.0)
-    return -J[..., :2] + 0.0, -J[..., 2:] + 0.0
+    return ShortBearing().coefficients(x, y)  # the contract's linearisation (FilmModel.coefficients)
 
 
 # -------------------------------------------------------------------------------------------------
