@@ -352,3 +352,40 @@ def test_jeffcott_whirl_is_the_threshold_mode_and_both_journals_move_alike(jeffc
     assert a.category == b.category and a.category.endswith("FW")
     assert a.sub_hz == pytest.approx(th.whirl_hz, rel=0.05)
     assert a.sub_hz == pytest.approx(b.sub_hz, rel=1e-6)
+
+
+def test_three_discs_on_two_films_through_the_whole_chain():
+    # Neither the rig nor the Jeffcott: a stepped shaft with its own mass, three discs placed by z (their
+    # unbalances at 0, 120 and 240 degrees), two short films L and R. The films carry the weight between them (the
+    # static solve of both at once, to round-off); the linear threshold (6,492 rev/min here, whirl ratio 0.51)
+    # and the sweep agree: 125 rev/min below it the motion is not named whirl (measured: "other", a transient too
+    # weak to name), 125 rev/min above it and on it is named by the mode that crossed (measured: mode 1 FW at every
+    # speed up to +1,375). The 125 rev/min offset keeps the grid off the threshold itself, where the growth rate
+    # is zero and round-off could decide.
+    from rotorlib import rotor_from_dict, static_equilibrium, threshold_speed
+    from rotorlib.model import build_model
+
+    sec = {"outer_diameter": 0.06, "E": 2.1e11, "G": 8.08e10, "density": 7850.0, "elements": 4}
+    disc = {"outer_diameter": 0.30, "width": 0.04, "density": 7850.0}
+    film = {"model": "short", "diameter": 0.05, "length": 0.02, "clearance": 60e-6, "viscosity": 0.02}
+    rotor = rotor_from_dict({
+        "rotor": {"name": "three discs, two films"}, "lmm": {"shaft_mass": "lumped"},
+        "sections": [sec | {"length": 0.15, "outer_diameter": 0.05}, sec | {"length": 0.6},
+                     sec | {"length": 0.15, "outer_diameter": 0.05}],
+        "points": [disc | {"z": z, "label": f"disc {i}"} for i, z in enumerate((0.30, 0.45, 0.60), 1)],
+        "bearings": [film | {"z": 0.05, "label": "L"}, film | {"z": 0.85, "label": "R"}],
+        "unbalance": [{"z": z, "me": 1e-4, "phase_deg": p} for z, p in ((0.30, 0.0), (0.45, 120.0), (0.60, 240.0))],
+    })
+    eq = static_equilibrium(rotor, 3000.0)
+    weight = build_model(rotor).static_force().sum()  # along -y: the rotor's weight
+    assert eq.loads_n.sum(axis=0)[1] == pytest.approx(weight, rel=1e-9)
+    th = threshold_speed(rotor, (500.0, 30000.0))
+    assert th.whirl == "FW" and 0.45 < th.whirl_ratio < 0.55
+    speeds = th.speed_rpm + np.arange(-625.0, 1376.0, 250.0)
+    sw = sweep(rotor, speeds, cache=False, progress=False)
+    assert sw.ok.all(), sw.errors
+    cats = [r.category for r in sw.regimes(node=rotor.journals[0].node)]
+    below = [c for s, c in zip(speeds, cats, strict=True) if s < th.speed_rpm]
+    above = [c for s, c in zip(speeds, cats, strict=True) if s > th.speed_rpm]
+    assert not any(c.startswith("mode") for c in below), below
+    assert set(above) == {"mode 1 FW"}, above
