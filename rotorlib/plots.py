@@ -207,8 +207,16 @@ def style() -> Iterator[None]:
     True
     >>> plt.close(fig)
     """
-    with plt.rc_context(STYLE):
+    # only the style's own keys are saved and restored: plt.rc_context restores every rcParam, "interactive" and
+    # "backend" among them, so that a figure drawn inside it in a fresh Jupyter kernel (whose inline backend turns
+    # interactive mode on when the first figure is made) turned interactive mode off again on the way out, and the
+    # notebook showed no figure after its first one
+    old = {k: plt.rcParams[k] for k in STYLE}
+    plt.rcParams.update(STYLE)
+    try:
         yield
+    finally:
+        plt.rcParams.update(old)
 
 
 def subplots(nrows: int = 1, ncols: int = 1, **kwargs) -> tuple[Figure, Axes | np.ndarray]:
