@@ -119,6 +119,9 @@ def _plane(ds: Any, var: str, y: str, sel: Mapping[str, float], where: str) -> t
 
 def _y_axis(values: np.ndarray, y: str, y_ref: float | None, units: str) -> tuple[np.ndarray, str]:
     if y_ref is None:
+        if units == "m" and y.endswith("clearance"):  # a clearance reads in micrometres, as every displacement
+            label = AXIS_LABELS.get(y, f"{y} (m)").replace("(m)", f"({DISPLACEMENT_UNIT})")
+            return values * _UM, label
         return values, AXIS_LABELS.get(y, f"{y} ({units})")
     if not (np.isfinite(y_ref) and y_ref > 0):
         raise InputError(f"y_ref = {y_ref!r}: allowed: a finite number > 0 (the unit of the y axis)")

@@ -158,3 +158,13 @@ def test_a_map_named_by_modes_draws_the_modes_categories():
     assert o.attrs["modes"] == "mode 1 FW, mode 2 FW"
     ax = plot_onsets({"a": o}, "phase_deg").axes[0]
     assert [t.get_text() for t in ax.get_legend().get_texts()] == ["whirl onset", "whip onset", "mode 2 FW onset"]
+
+
+def test_a_clearance_axis_reads_in_micrometres():
+    # an engineer reads a clearance in um, as every displacement of the figures, not as 5e-5 m with an offset
+    ds = example_atlas().rename({"phase_deg": "clearance"})
+    ds = ds.assign_coords(clearance=("clearance", [50e-6, 60e-6, 70e-6], {"units": "m"}))
+    ax = plot_category_map(ds, y="clearance").axes[0]
+    assert ax.get_ylabel() == "Journal clearance (µm)"
+    lo, hi = ax.get_ylim()
+    assert 40 < lo < 50 and 70 < hi < 80
