@@ -267,6 +267,92 @@ def _coefficients(scheme: NewmarkScheme, dtau: float) -> np.ndarray:
                      dtau * (d / (2 * a) - 1)])
 
 
+@dataclass(frozen=True)
+class StepOperators:
+    """The linear part of the Newmark map at each speed of a batch (module docstring), in tau and units of ``c``.
+
+    ``P`` ``(n_speeds, n, 3n)``, ``wc``/``ws``/``wg`` ``(n_speeds, n)`` the cosine, sine and static forcing
+    columns, ``Q`` ``(n_speeds, n, 2m)`` the films' influence columns (times ``sigma_j / c``); ``c``, ``fdofs``,
+    ``rho``, ``kinds`` from :func:`rotorlib.filmstep.film_arrays`; ``omega`` (rad/s), ``forcing`` ``(n_speeds, n,
+    3)``, ``Mp``, ``Cp``, ``K`` the dimensionless matrices of Eq. (14) and ``sig`` ``(n_speeds, m)`` each film's
+    sigma. Built by :func:`step_operators` for the integrators and the shooting of :mod:`rotorlib.periodic`.
+    """
+
+    P: np.ndarray
+    wc: np.ndarray
+    ws: np.ndarray
+    wg: np.ndarray
+    Q: np.ndarray
+    coef: np.ndarray
+    films: tuple
+    c: float
+    fdofs: np.ndarray
+    rho: np.ndarray
+    kinds: np.ndarray
+    omega: np.ndarray
+    forcing: np.ndarray
+    Mp: np.ndarray
+    Cp: np.ndarray
+    K: np.ndarray
+    sig: np.ndarray
+
+
+def step_operators(model: LinearModel, speeds: np.ndarray, dtau: float,
+                   scheme: NewmarkScheme | None = None) -> StepOperators:
+    """Factorise the linear part of the Newmark step at each speed (Eq. (22); :class:`StepOperators`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotorlib import build_model, load_rotor
+    >>> op = step_operators(build_model(load_rotor("data/rig.toml"), "lmm", "oil"), np.array([3000.0]), np.pi / 64)
+    >>> op.P.shape, op.Q.shape, op.fdofs.tolist()
+    ((1, 20, 60), (1, 20, 2), [[8, 18]])
+    """
+    scheme = scheme or NewmarkScheme()
+    coef = _coefficients(scheme, dtau)
+    a0, a1, a2, a3, a4, a5 = coef
+    n, n_s = model.n_dof, len(speeds)
+    films = model.films
+    m_f = len(films)
+    c, fdofs, rho, kinds = film_arrays(model)  # u = q / c, c the first film's clearance
+    omega = speeds * np.pi / 30
+    Fc, Fs = model.unbalance_force()
+    Fg = model.static_force()
+    M, J = model.M, model.J
+    Mp = omega[:, None, None] ** 2 * M[None]
+    if model.tabulated:  # linear bearings tabulated against speed: their coefficients at each speed
+        K = np.stack([model.K_at(sp) for sp in speeds])
+        Cp = omega[:, None, None] * (omega[:, None, None] * J[None] + np.stack([model.C_at(sp) for sp in speeds]))
+    else:
+        K = model.K[None]
+        Cp = omega[:, None, None] * (omega[:, None, None] * J[None] + model.C[None])
+    Kstar = a0 * Mp + a1 * Cp + K
+    # Eq. (22) with M' u''_n replaced by the equation of motion at step n (it holds exactly after each step):
+    # F* = F'_{n+1} + a3 F'_n + (a0 M' + a1 C' - a3 K) u + (a2 M' + (a4 - a3) C') u' + a5 C' u''
+    rhs = np.concatenate([a0 * Mp + a1 * Cp - a3 * K, a2 * Mp + (a4 - a3) * Cp, a5 * Cp], axis=2)
+    P = np.linalg.solve(Kstar, rhs)
+    forcing = np.stack([
+        omega[:, None] ** 2 * Fc[None] / c,
+        omega[:, None] ** 2 * Fs[None] / c,
+        np.broadcast_to(Fg / c, (n_s, n)),
+    ], axis=2)
+    W = np.linalg.solve(Kstar, forcing)
+    wc, ws, wg = (np.ascontiguousarray(W[:, :, i]) for i in range(3))
+    Q = np.zeros((n_s, n, 2 * m_f))
+    if films:
+        B = np.zeros((n, 2 * m_f))
+        for j in range(m_f):
+            B[fdofs[j, 0], 2 * j] = B[fdofs[j, 1], 2 * j + 1] = 1.0
+        # sigma_j / c_ref: film j's force over its sigma, in the units of u
+        sig = np.array([[film_model(j.model).scale(j, w) for j in films] for w in omega])
+        Q = np.linalg.solve(Kstar, np.broadcast_to(B, (n_s, n, 2 * m_f))) * np.repeat(sig / c, 2, axis=1)[:, None, :]
+    else:
+        sig = np.zeros((n_s, 0))
+    return StepOperators(np.ascontiguousarray(P), wc, ws, wg, np.ascontiguousarray(Q), coef, films, c, fdofs, rho,
+                         kinds, omega, forcing, Mp, Cp, K, sig)
+
+
 # what initial_offset allows (integrate, sweep, run-ups)
 OFFSET = "(x, y): two finite numbers, the journal's offset in units of the clearance"
 
@@ -342,44 +428,10 @@ def integrate_batch(
     n_skip = round(discard * steps_per_rev)
     n_rec = round(revolutions * steps_per_rev)
     dtau = 2 * np.pi / steps_per_rev
-    coef = _coefficients(scheme, dtau)
-    a0, a1, a2, a3, a4, a5 = coef
-
-    films = model.films
-    m_f = len(films)
-    c, fdofs, rho, kinds = film_arrays(model)  # u = q / c, c the first film's clearance
-    omega = speeds * np.pi / 30
-    Fc, Fs = model.unbalance_force()
-    Fg = model.static_force()
-    M, J = model.M, model.J
-    Mp = omega[:, None, None] ** 2 * M[None]
-    if model.tabulated:  # linear bearings tabulated against speed: their coefficients at each speed
-        K = np.stack([model.K_at(sp) for sp in speeds])
-        Cp = omega[:, None, None] * (omega[:, None, None] * J[None] + np.stack([model.C_at(sp) for sp in speeds]))
-    else:
-        K = model.K[None]
-        Cp = omega[:, None, None] * (omega[:, None, None] * J[None] + model.C[None])
-    Kstar = a0 * Mp + a1 * Cp + K
-    # Eq. (22) with M' u''_n replaced by the equation of motion at step n (it holds exactly after each step):
-    # F* = F'_{n+1} + a3 F'_n + (a0 M' + a1 C' - a3 K) u + (a2 M' + (a4 - a3) C') u' + a5 C' u''
-    rhs = np.concatenate([a0 * Mp + a1 * Cp - a3 * K, a2 * Mp + (a4 - a3) * Cp, a5 * Cp], axis=2)
-    P = np.linalg.solve(Kstar, rhs)
-    forcing = np.stack([
-        omega[:, None] ** 2 * Fc[None] / c,
-        omega[:, None] ** 2 * Fs[None] / c,
-        np.broadcast_to(Fg / c, (n_s, n)),
-    ], axis=2)
-    W = np.linalg.solve(Kstar, forcing)
-    wc, ws, wg = (np.ascontiguousarray(W[:, :, i]) for i in range(3))
-    Q = np.zeros((n_s, n, 2 * m_f))
-    if films:
-        B = np.zeros((n, 2 * m_f))
-        for j in range(m_f):
-            B[fdofs[j, 0], 2 * j] = B[fdofs[j, 1], 2 * j + 1] = 1.0
-        # sigma_j / c_ref: film j's force over its sigma, in the units of u
-        sig = np.array([[film_model(j.model).scale(j, w) for j in films] for w in omega])
-        Q = np.linalg.solve(Kstar, np.broadcast_to(B, (n_s, n, 2 * m_f))) * np.repeat(sig / c, 2, axis=1)[:, None, :]
-
+    op = step_operators(model, speeds, dtau, scheme)
+    coef = op.coef
+    films, m_f, c, fdofs, rho, kinds = op.films, len(op.films), op.c, op.fdofs, op.rho, op.kinds
+    omega, forcing, Mp, Cp, K, sig = op.omega, op.forcing, op.Mp, op.Cp, op.K, op.sig
     # initial state in tau units: u = q / c, u' = qdot / (c Omega); u'' from the equation of motion at tau = 0
     if initial is None:
         initial = np.zeros((n_s, 2, n))
@@ -422,7 +474,7 @@ def integrate_batch(
     fail_value = np.full(n_s, np.nan)
     fail_film = np.full(n_s, -1, dtype=np.int64)
     newton_total = np.zeros(n_s, dtype=np.int64)
-    _kernel(np.ascontiguousarray(P), wc, ws, wg, np.ascontiguousarray(Q), state0, np.ascontiguousarray(g_init),
+    _kernel(op.P, op.wc, op.ws, op.wg, op.Q, state0, np.ascontiguousarray(g_init),
             dtau, coef, n_skip + n_rec - 1, n_skip, rec_idx, fdofs, rho, kinds, float(contact_eccentricity),
             wall_limit(contact_eccentricity), out_u, out_v, status, fail_step, fail_value, fail_film, newton_total)
     tau = (n_skip + np.arange(n_rec)) * dtau
