@@ -48,6 +48,10 @@ __all__ = ["ConvergenceError", "PeriodicOrbit", "periodic_orbit"]
 # a fixed point of the map to round-off (the convergence is quadratic: the monodromy is the map's exact Jacobian)
 SHOOT_TOL = 1e-10
 SHOOT_MAXITER = 25
+# a residual (units of c) below which Newton counts as converged once it stops falling (by half an iteration):
+# the round-off of the period map itself, amplified where the film is steep (a whip cycle near the wall) or a
+# second multiplier is near 1 (near a fold); ten times below the acceptance's 1e-6 c
+STALL_RESIDUAL = 1e-7
 # relative step of the one-sided differences in the period and in a continuation parameter (the only derivatives
 # not propagated exactly): ~sqrt(machine epsilon), the usual choice for a first difference
 FD_STEP = 1e-7
@@ -431,7 +435,7 @@ def _newton(residual: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]], x0:
 
     Converged when the step, divided by ``scale`` (the unknowns' units: 1 for states over c), is below ``tol``, or
     the residual below ``tol / 100`` (a step in an unknown of large units, such as a speed in rev/min, can stay
-    above ``tol`` at round-off).
+    above ``tol`` at round-off), or below :data:`STALL_RESIDUAL` and no longer falling.
 
     Raises :class:`ConvergenceError` (``where`` says what was solved) after ``maxiter`` iterations, and passes an
     integration's :class:`_Stop` on.
@@ -460,9 +464,10 @@ def _newton(residual: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]], x0:
         if not math.isfinite(rn_new):
             raise ConvergenceError(f"{where}: every Newton step from iteration {it} on left the bearing or failed "
                                    f"(residual {rn:.3g} c)")
+        stalled = rn_new < STALL_RESIDUAL and rn_new > 0.5 * rn
         x, r, J, rn = xn, rn_new_r, Jn, rn_new
         step = np.abs(lam * dx) if scale is None else np.abs(lam * dx) / scale
-        if float(np.max(step)) < tol or rn < 0.01 * tol:
+        if float(np.max(step)) < tol or rn < 0.01 * tol or stalled:
             return x, it, J
     raise ConvergenceError(f"{where}: Newton did not converge in {maxiter} iterations (last residual {rn:.3g} c, "
                            f"tolerance {tol:g}): a poorer start, or no orbit there")
@@ -595,6 +600,11 @@ def periodic_orbit(
         if autonomous and not x[-1] > 0:
             raise ConvergenceError(f"{label}: the period converged to {x[-1]:.3g} (not positive): no self-excited "
                                    "cycle near the start")
-        return fam.orbit(x, it, speed)
+        orb = fam.orbit(x, it, speed)
+        if autonomous and orb.radius() < 1e-6:
+            raise ConvergenceError(f"{label}: Newton converged to the static equilibrium (orbit radius "
+                                   f"{orb.radius():.1e} c), not to a cycle: start nearer the cycle (a longer "
+                                   "transient, a larger initial_offset, or a guess from a run that settled on it)")
+        return orb
     except _Stop as stop:
         raise stop.error from None
