@@ -34,13 +34,20 @@ For ``xi' = A xi + B(xi, xi)/2 + C(xi, xi, xi)/6 + ...`` with ``A q = i omega q`
 and ``l1 = Re(c1) / omega`` (Kuznetsov's Eq. (5.39)-(5.40)): ``l1 < 0`` supercritical, ``l1 > 0`` subcritical
 (:func:`first_lyapunov`, generic, tested on closed forms). A limit cycle ``|z| = r`` exists where
 ``alpha + Re(c1) r^2 = 0``, i.e. near the Hopf speed ``speed - speed_H ~= -omega l1 r^2 / (d alpha / d speed)``;
-it whirls at ``omega + (d omega / d speed)(speed - speed_H) + Im(c1) r^2``. ``l1`` is independent of the unit of
-time (``Re c1`` and ``omega`` scale alike) but not of the scale of the state: it is computed in the coordinates
-``xi = (q / c, (dq/dt) / (c omega_H))``, with ``c`` the first film's clearance and ``omega_H`` the critical whirl
-(rad/s), so ``l1`` is dimensionless and ``r`` is in units of ``c``; :meth:`HopfPoint.orbit_radius` turns ``r`` into the
-orbit at each film over its own clearance, :attr:`HopfPoint.k2` into the slope of the branch
-``speed ~= speed_H + k2 a^2`` against the largest journal orbit radius ``a`` over its clearance. On a rigid rotor on
-short bearings, so scaled, ``l1`` depends on the static eccentricity ratio alone (:func:`rigid_rotor_criticality`).
+it whirls at ``omega + (d omega / d speed)(speed - speed_H) + Im(c1) r^2``. (With ``l1 = Re(c1) / omega`` the
+cycle condition reads ``alpha = -omega l1 r^2``; ``alpha = -l1 r^2`` holds for ``Re(c1)`` in place of ``l1``.)
+
+Units. Time is in seconds (``omega`` in rad/s, ``c1`` in 1/s); ``l1`` does not depend on the unit of time (``Re c1``
+and ``omega`` scale alike) but, through ``<q, q> = 1``, on the scale of the state. It is computed in the coordinates
+``xi = (q / c, (dq/dt) / (c omega_H))``, ``c`` the first film's clearance (m) and ``omega_H`` the critical whirl
+(rad/s): every translation in units of ``c``, so ``r`` is in units of ``c`` and ``l1`` is a pure number when the
+critical mode moves translations only (the rigid rotor, whose ``l1`` then depends on the static eccentricity ratio
+alone: :func:`rigid_rotor_criticality`). A rotation (rad) enters ``xi`` as ``theta / c`` (per metre of clearance),
+so for a flexible rotor the size of ``l1`` is tied to that choice; its sign, the branch and the orbits are not.
+:meth:`HopfPoint.orbit_radius` turns ``r`` into the orbit at each film over its own clearance, :attr:`HopfPoint.k2`
+into the slope of the branch ``speed ~= speed_H + k2 a^2`` against the largest journal orbit radius ``a`` over its
+clearance: measurable quantities, independent of the scaling. The description's unbalance is ignored: the field is
+that of the balanced rotor (integrate ``rotor.replace(unbalances=())`` to compare).
 
 Only the films are nonlinear, so ``B`` and ``C`` act on each film's four inputs ``(x, y, x', y')``; they are the
 derivatives of the film model's analytic Jacobian (``FilmModel.jacobian``) by centred finite differences in the
@@ -73,13 +80,19 @@ were not available here.)
   ASME J. Tribol. 128(3), 594 (abstract): for short bearings two bifurcation regions exist if the dimensionless rotor
   stiffness is at least 4.3 and three below it.
 
-Unverified (remembered, not found in a source here): that for the rigid rotor on short bearings the Hopf bifurcation
-is subcritical at low eccentricity ratios (light loads, large Sommerfeld numbers) and supercritical in a band of
-larger eccentricity below the limit of stability (about 0.756). :func:`rigid_rotor_criticality` computes it.
+None of the abstracts found states at which eccentricity ratio (or Sommerfeld number) the criticality of the rigid
+rotor on short bearings changes. Unverified (remembered, not found in a source here): that it is subcritical at
+light loads (small eccentricity, large Sommerfeld number) and supercritical at heavier ones.
+
+Computed here (:func:`rigid_rotor_criticality`, Capone's short film with its pi film): subcritical below the static
+eccentricity ratio 0.1411 (``S (L/D)^2`` above about 0.68), supercritical from there up to the limit of stability
+(0.756); checked by time integration on either side (``tests/test_hopf.py``). The rig (flexible, e = 0.603 at its
+threshold) is subcritical.
 """
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -561,7 +574,8 @@ class HopfPoint:
 
     def cycle_state(self, r: float, phase: float = 0.0) -> np.ndarray:
         """State ``(q, q')`` (SI) on the leading-order cycle ``x0 + 2 Re(r e^(i phase) q)`` *relative to the
-        equilibrium*: add it to the equilibrium state to start an integration on the predicted cycle."""
+        equilibrium*: add it to the equilibrium state to start an integration on the predicted cycle (of the rotor
+        without its unbalance)."""
         xi = 2 * (r * np.exp(1j * phase) * self.normal_form.q).real
         n = xi.size // 2
         return np.concatenate([xi[:n] * self.clearance_m, xi[n:] * self.clearance_m * self.omega])
@@ -710,8 +724,8 @@ class RigidCriticality:
     Attributes
     ----------
     eccentricity : ndarray
-        Static eccentricity ratio at the Hopf speed (the load matched to it, as :func:`rotorlib.stability.rigid_rotor_
-        threshold`).
+        Static eccentricity ratio at the Hopf speed (the load matched to it, as in
+        :func:`rotorlib.stability.rigid_rotor_threshold`).
     speed_bar : ndarray
         Hopf speed ``omega_H sqrt(c / g)``.
     whirl_ratio : ndarray
@@ -774,7 +788,7 @@ def rigid_rotor_criticality(eccentricities: Sequence[float] | np.ndarray, step: 
 
     Examples
     --------
-    >>> rc = rigid_rotor_criticality([0.2, 0.6])
+    >>> rc = rigid_rotor_criticality([0.1, 0.5])
     >>> rc.criticality
     ['subcritical', 'supercritical']
     """
@@ -793,7 +807,7 @@ def rigid_rotor_criticality(eccentricities: Sequence[float] | np.ndarray, step: 
     change = np.array([x.l1_step_change for x in h])
     order = np.argsort(e)
     switches = []
-    for i, j in zip(order[:-1], order[1:], strict=True):
+    for i, j in itertools.pairwise(order):
         if np.sign(l1[i]) != np.sign(l1[j]):
             switches.append(float(brentq(lambda v: rigid_hopf(v, step=step)[0].l1, e[i], e[j], xtol=1e-10)))
     return RigidCriticality(e, sb, ratio, l1, k2b, change, tuple(switches))
