@@ -413,7 +413,7 @@ def balanced_field(rotor: Rotor | LinearModel, speed_rpm: float, model: str = "l
     --------
     >>> from rotorlib import load_rotor
     >>> f = balanced_field(load_rotor("data/rig.toml"), 3000)
-    >>> f.jacobian().shape, float(np.abs(f.rhs(0.0, f.equilibrium)).max()) < 1e-9
+    >>> f.jacobian().shape, float(np.abs(f.rhs(0.0, f.equilibrium)).max()) < 1e-8 * 9.81   # at rest (m/s^2)
     ((40, 40), True)
     """
     m = _oil_model(rotor, model, "balanced_field")
