@@ -95,7 +95,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg as sla
@@ -118,6 +118,7 @@ __all__ = [
     "balanced_field",
     "first_lyapunov",
     "hopf_point",
+    "rigid_hopf",
     "rigid_rotor_criticality",
 ]
 
@@ -241,7 +242,7 @@ def _sym3(T: np.ndarray) -> np.ndarray:
     return sum(T.transpose(0, *p) for p in perms) / 6.0
 
 
-def film_derivatives(model_name: str, z0: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray]:
+def _film_derivatives(model_name: str, z0: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray]:
     """Second and third derivatives of a film model's force over sigma at ``z0 = (x, y, x', y')`` (dimensionless).
 
     ``f2[i, k, l] = d^2 f_i / dz_k dz_l`` by one centred difference of the analytic Jacobian (step ``h``),
@@ -298,13 +299,14 @@ class BalancedField:
     equilibrium: np.ndarray
     eccentricities: np.ndarray
     step: float
-    _K: np.ndarray
-    _D: np.ndarray
-    _F: np.ndarray
-    _sig: np.ndarray
-    _dofs: list
-    _f2: list
-    _f3: list
+    # the linear part (K_at, C_at + Omega J), the static force, each film's sigma, DOFs and force derivatives
+    _K: np.ndarray = field(repr=False)
+    _D: np.ndarray = field(repr=False)
+    _F: np.ndarray = field(repr=False)
+    _sig: np.ndarray = field(repr=False)
+    _dofs: list = field(repr=False)
+    _f2: list = field(repr=False)
+    _f3: list = field(repr=False)
 
     @property
     def n(self) -> int:
@@ -429,7 +431,7 @@ def balanced_field(rotor: Rotor | LinearModel, speed_rpm: float, model: str = "l
     for k, jb in enumerate(m.films):
         e = float(eq.eccentricities[k])
         z0 = np.array([eq.positions[k, 0] / jb.clearance, eq.positions[k, 1] / jb.clearance, 0.0, 0.0])
-        a, b = film_derivatives(jb.model, z0, step * min(e, 1 - e))
+        a, b = _film_derivatives(jb.model, z0, step * min(e, 1 - e))
         f2.append(a)
         f3.append(b)
     return BalancedField(m, float(speed_rpm), omega, X0, np.asarray(eq.eccentricities, dtype=float), float(step),
@@ -627,6 +629,10 @@ def _hopf_at(m: LinearModel, speed_rpm: float, near_hz: float | None, step: floa
         s = s_new
         if done:
             break
+    else:
+        raise InputError(f"{m.rotor.name}: {where}: Newton's method on the real part of the critical eigenvalue did "
+                         f"not settle from {speed_rpm:.6g} rev/min (last step to {s:.6g}): allowed: a threshold where "
+                         "one pair of eigenvalues crosses the imaginary axis")
     f = balanced_field(m, s, step=step)
     lam, all_lam = _critical(f, near)
     c = m.films[0].clearance
@@ -762,6 +768,17 @@ def rigid_hopf(eccentricity: float, journal: JournalBearing | None = None, gravi
     speed ``omega_bar sqrt(g / c)`` of :func:`rotorlib.stability.rigid_rotor_threshold` (``m g = sigma |f(e)|``);
     the model is :func:`rotorlib.stability.rigid_rotor_model`. ``journal`` defaults to the rig's bearing (the result
     in dimensionless form does not depend on it).
+
+    Returns
+    -------
+    HopfPoint, LinearModel
+        The Hopf point and the point-mass model it was computed on.
+
+    Examples
+    --------
+    >>> h, m = rigid_hopf(0.3)
+    >>> round(h.eccentricities[0], 9), h.criticality, round(h.whirl_hz / (h.speed_rpm / 60), 3)
+    (0.3, 'supercritical', 0.519)
     """
     e = checks.finite(eccentricity, "rigid_hopf", "eccentricity", low=0, high=1, low_open=True, high_open=True)
     if journal is None:
