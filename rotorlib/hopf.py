@@ -31,7 +31,7 @@ For ``xi' = A xi + B(xi, xi)/2 + C(xi, xi, xi)/6 + ...`` with ``A q = i omega q`
 ``c1 = <p, C(q, q, conj q) + B(conj q, h20) + 2 B(q, h11)> / 2``, ``h11 = -A^-1 B(q, conj q)``,
 ``h20 = (2 i omega - A)^-1 B(q, q)``,
 
-and ``l1 = Re(c1) / omega`` (Kuznetsov's Eq. (5.39)-(5.40)): ``l1 < 0`` supercritical, ``l1 > 0`` subcritical
+and ``l1 = Re(c1) / omega`` (Kuznetsov, Sect. 5.4): ``l1 < 0`` supercritical, ``l1 > 0`` subcritical
 (:func:`first_lyapunov`, generic, tested on closed forms). A limit cycle ``|z| = r`` exists where
 ``alpha + Re(c1) r^2 = 0``, i.e. near the Hopf speed ``speed - speed_H ~= -omega l1 r^2 / (d alpha / d speed)``;
 it whirls at ``omega + (d omega / d speed)(speed - speed_H) + Im(c1) r^2``. (With ``l1 = Re(c1) / omega`` the
@@ -58,8 +58,9 @@ cone, ``w = 0``); complex arguments enter by multilinearity of the symmetrised t
 
 The literature on the rigid rotor on short bearings
 ----------------------------------------------------
-(What was found and read for this module, 2026-12-20; abstracts and reference lists only, the papers themselves
-were not available here.)
+(What was found and read for this module, 2026-12-20: the abstracts on the ASME Digital Collection's article pages,
+an ISI record of Deepak & Noah (acnpsearch.unibo.it) and the reference list of Wang & Khonsari 2006b; the papers
+themselves were not available here.)
 
 * Myers, C. J., 1984, "Bifurcation Theory Applied to Oil Whirl in Plain Cylindrical Journal Bearings", ASME J. Appl.
   Mech. 51, 244-250 (title and pages from the reference list of Wang & Khonsari 2006b): the abstract (ASME digital
@@ -73,7 +74,7 @@ were not available here.)
   fluid-film bearing with a single-disc rotor verified that the bearing can lose stability through either a
   subcritical or a supercritical bifurcation (a gradual growth of the cycle, or a sudden jump to a large one, with
   instability below the threshold after a perturbation), depending on load, speed and imbalance.
-* Wang, J. K. and Khonsari, M. M., 2006a, "On the Hysteresis Phenomenon Associated With Instability of Rotor-Bearing
+* Wang, J. and Khonsari, M., 2006a, "On the Hysteresis Phenomenon Associated With Instability of Rotor-Bearing
   Systems", ASME J. Tribol. 128(1), 188 (abstract): the hysteresis is predicted with Hopf bifurcation theory, its
   existence depends on the operating parameters (oil viscosity studied), confirmed by experiments.
 * Wang & Khonsari, 2006b, "Bifurcation Analysis of a Flexible Rotor Supported by Two Fluid-Film Journal Bearings",
@@ -81,8 +82,9 @@ were not available here.)
   stiffness is at least 4.3 and three below it.
 
 None of the abstracts found states at which eccentricity ratio (or Sommerfeld number) the criticality of the rigid
-rotor on short bearings changes. Unverified (remembered, not found in a source here): that it is subcritical at
-light loads (small eccentricity, large Sommerfeld number) and supercritical at heavier ones.
+rotor on short bearings changes. Unverified (a recollection, confirmed by no source found here, and not precise
+enough to give a number): that it is subcritical at light loads (small eccentricity, large Sommerfeld number) and
+supercritical at heavier ones.
 
 Computed here (:func:`rigid_rotor_criticality`, Capone's short film with its pi film): subcritical below the static
 eccentricity ratio 0.1411 (``S (L/D)^2`` above about 0.68), supercritical from there up to the limit of stability
