@@ -33,7 +33,7 @@ import numpy as np
 from . import checks
 from .description import Rotor
 from .errors import ContactError, InputError, RotorlibError, RotorlibWarning
-from .filmstep import CONTACT_ECCENTRICITY
+from .filmstep import CONTACT_ECCENTRICITY, wall_limit
 from .model import LinearModel
 from .parameters import parameter as _parameter
 from .periodic import ConvergenceError, PeriodicOrbit, _Family, _model_for, _newton, _Stop
@@ -352,8 +352,12 @@ def continue_branch(
         except (ConvergenceError, _Stop) as exc:
             if ds * 0.5 < ds_min:
                 last = f"{values[-1]:.6g} {units} (largest eccentricity ratio there {orbits[-1].eccentricity():.3f})"
+                near = _near_wall(orbits[-1], contact_eccentricity)
                 if isinstance(exc, _Stop) and isinstance(exc.error, ContactError):
                     end, message = "wall", f"{where}: the branch reached the bearing wall after {last}: {exc.error}"
+                elif near is not None:  # as the integrator counts a Newton failure that close to the wall
+                    end, message = "wall", (f"{where}: the branch reached the bearing wall after {last}: no step "
+                                            f"beyond converged, and its last orbit comes that close: {near}")
                 else:
                     end, message = "convergence", (f"{where}: no step from {last} converged down to a step of "
                                                    f"{ds:.3g} (scaled): {exc}")
@@ -392,6 +396,20 @@ def continue_branch(
             raise ContinuationError(message, branch)
         warnings.warn(BranchStoppedWarning(message), stacklevel=2)
     return branch
+
+
+def _near_wall(orb: PeriodicOrbit, contact_eccentricity: float) -> ContactError | None:
+    """The contact of an orbit whose film comes past :func:`rotorlib.filmstep.wall_limit` (where the integrator
+    counts a failed Newton step as contact), with its speed, time and film; None if it stays clear."""
+    for j, (ix, iy) in enumerate(orb.film_dofs):
+        e = np.hypot(orb.q[:, ix], orb.q[:, iy]) / (orb.clearance_m / orb._rho[j])
+        k = int(np.argmax(e))
+        if e[k] >= wall_limit(contact_eccentricity):
+            film = orb.model.films[j]
+            return ContactError(float(e[k]), orb.speed_rpm, float(orb.t[k]), clearance_m=film.clearance,
+                                node=film.node, limit=wall_limit(contact_eccentricity), newton=True,
+                                bearing=film.label if len(orb.film_dofs) > 1 else None)
+    return None
 
 
 def _interp(x0: np.ndarray, x1: np.ndarray, at: float) -> np.ndarray:

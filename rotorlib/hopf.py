@@ -563,11 +563,16 @@ class HopfPoint:
         return self.speed_rpm + self.k2 * np.asarray(a, dtype=float) ** 2
 
     def amplitude(self, speed_rpm) -> np.ndarray:
-        """Largest journal orbit radius over its clearance of the cycle at a speed (leading order); NaN on the side
-        of the Hopf speed where no cycle branches off."""
+        """Largest journal orbit radius over its clearance of the cycle at a speed (leading order), on the side of
+        the Hopf speed where the cycle branches off (below it when subcritical, above when supercritical)."""
         ds = np.asarray(speed_rpm, dtype=float) - self.speed_rpm
         a2 = ds / self.k2
-        return np.sqrt(np.where(a2 >= 0, a2, np.nan))
+        if np.any(a2 < 0):
+            side = "below" if self.k2 < 0 else "above"
+            bad = float(np.atleast_1d(np.asarray(speed_rpm, dtype=float))[np.atleast_1d(a2) < 0][0])
+            raise InputError(f"HopfPoint.amplitude: speed {bad:g} rev/min: the {self.criticality} cycle branches off "
+                             f"{side} the Hopf speed {self.speed_rpm:.6g} rev/min: allowed: speeds {side} it")
+        return np.sqrt(a2)
 
     def whirl_hz_at(self, a) -> np.ndarray:
         """Whirl frequency (Hz) on the cycle of largest orbit radius ``a``: ``omega + omega' ds + Im(c1) r^2``."""
