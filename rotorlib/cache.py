@@ -386,12 +386,34 @@ def memoize(kind: str, inputs: dict[str, Any], compute: Callable[[], T], *, depe
     """
     if not enabled(cache):
         return compute()
+    found = memo_lookup(kind, inputs, depends)
+    if found is not None:
+        return found[0]
+    result = compute()
+    memo_store(kind, inputs, result, depends)
+    return result
+
+
+def _memo_key(kind: str, inputs: dict[str, Any], depends: str | None) -> tuple[str, Path | None]:
     code = source_key() if depends is None else source_key(depends)
     key = input_key({"kind": kind, "inputs": inputs, "code": code})
-    path = cache_path(kind, key, ".pkl")
+    return key, cache_path(kind, key, ".pkl")
+
+
+def memo_lookup(kind: str, inputs: dict[str, Any], depends: str | None = None) -> tuple[Any] | None:
+    """The stored result of :func:`memoize`'s entry for these arguments as a 1-tuple, or None if there is none
+    (or the cache is off): for a caller that computes the missing results elsewhere (Dask workers) and stores
+    them itself with :func:`memo_store`."""
+    if not enabled(True):
+        return None
+    _, path = _memo_key(kind, inputs, depends)
     found = read_entry(path, _memo_read, lambda entry: entry[0])
-    if found is not None:
-        return found[1]
-    result = compute()
+    return None if found is None else (found[1],)
+
+
+def memo_store(kind: str, inputs: dict[str, Any], result: Any, depends: str | None = None) -> None:
+    """Store ``result`` as :func:`memoize` would (atomically, with its key and checksum)."""
+    if not enabled(True):
+        return
+    key, path = _memo_key(kind, inputs, depends)
     write_entry(path, lambda p: atomic_write_bytes(p, _memo_bytes(key, result)))
-    return result
