@@ -575,7 +575,7 @@ def periodic_orbit(
         if guess.autonomous and autonomous:
             T = 2 * np.pi * guess.period_revs
     elif guess is not None:
-        z0 = np.asarray(guess, dtype=float)
+        z0 = checks.real_array(guess, where, "guess")
         if z0.shape != (2 * m.n_dof,) or not np.all(np.isfinite(z0)):
             raise InputError(f"{where}: guess has shape {z0.shape}: allowed: a PeriodicOrbit or a finite state "
                              f"[u, u'] of shape ({2 * m.n_dof},)")

@@ -99,6 +99,10 @@ class Fixtures:
         return rl.build_model(self.rig, "lmm", "oil")
 
     @cached_property
+    def orbit(self) -> rl.PeriodicOrbit:
+        return rl.periodic_orbit(self.rig, 3000.0, steps_per_rev=32)
+
+    @cached_property
     def small_sweep(self) -> rl.Sweep:
         return rl.sweep(self.rig, [3000, 4000], revolutions=16, discard=0, steps_per_rev=64, cache=False)
 
@@ -741,6 +745,68 @@ def argument_probes() -> Iterator[Probe]:
         yield Probe("args", f"rigid_rotor_model: {what}",
                     lambda fx, kw=kw: stability.rigid_rotor_model(**({"journal": fx.rig.journal, "mass": 1.0} | kw)),
                     "error", tuple(k for k in kw if k != "mass" or "mass" in what))
+
+    # periodic orbits and continuation (issue #16)
+    from rotorlib.branch_atlas import branch_atlas
+    from rotorlib.hopf import hopf_point
+
+    def orbit(fx, **kw):
+        return rl.periodic_orbit(**({"rotor": fx.rig, "speed_rpm": 3000.0, "steps_per_rev": 32} | kw))
+
+    yield from _rotor_probes("periodic_orbit", lambda fx, v: orbit(fx, rotor=v))
+    yield from _speed_probes("periodic_orbit", lambda fx, v: orbit(fx, speed_rpm=v), zero_ok=False,
+                             check=lambda o: bool(np.all(np.isfinite(o.multipliers))))
+    yield from _int_probes("periodic_orbit", "steps_per_rev", lambda fx, v: orbit(fx, steps_per_rev=v),
+                           bad=(0, -1, 4, 2.5, "3", None, math.nan, True))
+    yield from _int_probes("periodic_orbit", "transient", lambda fx, v: orbit(fx, transient=v),
+                           bad=(-1, 2.5, "3", None, math.nan))
+    yield from _choice_probes("periodic_orbit", "model", lambda fx, v: orbit(fx, model=v))
+    yield from _number_probes("periodic_orbit", "period_revs", lambda fx, v: orbit(fx, period_revs=v))
+    for v in ("yes", 1, None):
+        yield Probe("args", f"periodic_orbit: autonomous = {v!r}", lambda fx, v=v: orbit(fx, autonomous=v), "error",
+                    ("autonomous",))
+    for what, v in (("NaN", (math.nan, 0.0)), ("one number", 0.1), ("a string", "x")):
+        yield Probe("args", f"periodic_orbit: initial_offset {what}", lambda fx, v=v: orbit(fx, initial_offset=v),
+                    "error", ("initial_offset",))
+    for what, v in (("wrong shape", np.zeros(3)), ("NaN", np.full(40, math.nan)), ("a string", "orbit")):
+        yield Probe("args", f"periodic_orbit: guess {what}", lambda fx, v=v: orbit(fx, guess=v), "error", ("guess",))
+    yield Probe("args", "periodic_orbit: autonomous on an unbalanced rotor", lambda fx: orbit(fx, autonomous=True),
+                "error", ("autonomous", "unbalance"))
+
+    def branch(fx, **kw):
+        return rl.continue_branch(**({"start": fx.orbit, "to": 3200.0, "step": 100.0} | kw))
+
+    for what, v in (("None", None), ("a rotor", "rig"), ("an int", 3)):
+        yield Probe("args", f"continue_branch: start {what}", lambda fx, v=v: branch(fx, start=fx.rig if v == "rig"
+                                                                                       else v), "error", ("start",))
+    for v in ("3200", None, math.nan, math.inf, -5.0, 3000.0):
+        yield Probe("args", f"continue_branch: to = {v!r}", lambda fx, v=v: branch(fx, to=v), "error", ("to",))
+    yield from _number_probes("continue_branch", "step", lambda fx, v: branch(fx, step=v),
+                              bad=("1", math.nan, math.inf, -1.0, [1.0]))  # None: the default step
+    yield from _int_probes("continue_branch", "max_points", lambda fx, v: branch(fx, max_points=v),
+                           bad=(0, 1, 2.5, "3", None))
+    yield from _choice_probes("continue_branch", "on_stop", lambda fx, v: branch(fx, on_stop=v),
+                              bad=("ignore", None, 1))
+    for v in ("stiffness", "unbalance[7].me", 3, None):
+        yield Probe("args", f"continue_branch: parameter = {v!r}", lambda fx, v=v: branch(fx, parameter=v), "error",
+                    ("parameter",))
+    yield Probe("valid", "continue_branch: np.float64 end", lambda fx: branch(fx, to=np.float64(3100.0)), "fine")
+    yield Probe("args", "self_excited_branch: an unbalanced rotor",
+                lambda fx: rl.self_excited_branch(fx.rig, 8000.0), "error", ("unbalance",))
+    yield from _number_probes("self_excited_branch", "amplitude",
+                              lambda fx, v: rl.self_excited_branch(fx.rig.replace(unbalances=()), 8000.0, amplitude=v),
+                              bad=("1", None, math.nan, -0.1, 0.0, 0.5))
+    yield Probe("args", "self_excited_branch: threshold a number",
+                lambda fx: rl.self_excited_branch(fx.rig.replace(unbalances=()), 8000.0, threshold=8893.0),
+                "error", ("threshold",))
+    yield Probe("args", "hopf_point: a rotor without film",
+                lambda fx: hopf_point(rl.build_model(fx.rig, "lmm", "spring")), "error", ("film",))
+    yield Probe("args", "branch_atlas: parameter speed",
+                lambda fx: branch_atlas(fx.rig, "speed", [1.0], scheduler="synchronous"), "error", ("speed",))
+    yield Probe("args", "branch_atlas: values empty",
+                lambda fx: branch_atlas(fx.rig, "me", [], scheduler="synchronous"), "error", ("values",))
+    yield Probe("args", "branch_atlas: film 5",
+                lambda fx: branch_atlas(fx.rig, "me", [1e-5], film=5, scheduler="synchronous"), "error", ("film",))
 
     # runup
     SP = runup.SpeedProfile
