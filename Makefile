@@ -45,6 +45,7 @@ test: lint unit notebooks portable test-browser
 # with numba compiling for another CPU (generic x86-64: no AVX, no FMA) into an empty numba cache, and with an
 # empty result cache so that every number is recomputed; see CONTRIBUTING.md, "Portable numbers".
 PORTABLE_TESTS := tests/test_modal.py tests/test_calibrate.py tests/test_stability.py tests/test_any_rotor_time.py \
+	tests/test_periodic.py tests/test_continuation.py tests/test_hopf.py \
 	tests/test_any_rotor_sweeps.py
 PORTABLE_NOTEBOOKS := notebooks/01_model-derivation.ipynb notebooks/10_run-up.ipynb
 PORTABLE_CPU ?= generic
