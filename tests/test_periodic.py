@@ -97,24 +97,58 @@ def test_small_unbalance_is_the_linear_response_and_the_multipliers_are_the_eige
     assert err < 1e-3
 
 
-@pytest.mark.parametrize(("rotor", "speed"), [(LC1, 2000.0), (LC1, 2800.0), (LC2, 3500.0), (LC2, 6000.0)])
-def test_multipliers_predict_a_perturbed_run(rotor, speed):
-    """From the orbit moved by 1e-5 c at the journal, 30 revolutions: the deviation from the orbit (sampled once
-    a revolution) shrinks where every multiplier lies inside the unit circle and grows where one lies outside;
-    its rate per revolution over the last 10 revolutions approaches the largest |mu| (within 15 %, the
-    perturbation being a mix of modes whose slower ones fade only gradually)."""
-    orb = periodic_orbit(rotor, speed)
-    init = _initial(orb)
-    jx = orb.film_dofs[0][0]
-    init[0, jx] += 1e-5 * C
-    run = integrate(rotor, speed, revolutions=30, discard=0, initial=init, dofs=orb.dofs)
-    per_rev = run.q[::orb.steps]  # sample 0 of every revolution
-    dev = np.max(np.abs(per_rev - orb.q[0]), axis=1) / C
-    mu = abs(orb.largest_multiplier)
-    rate = (dev[-1] / dev[-11]) ** 0.1
-    print(f"\n{speed:.0f} rev/min: |mu| {mu:.4f}, measured rate {rate:.4f}, deviation {dev[1]:.1e} -> {dev[-1]:.1e}")
-    assert (dev[-1] < dev[1]) == orb.stable
-    assert rate == pytest.approx(mu, rel=0.15)
+def test_multipliers_predict_perturbed_runs_at_20_speeds():
+    """The acceptance's 20 speeds, 10 per loading condition from 1,000 to 14,500 rev/min (stable and unstable
+    stretches of both synchronous branches), 64 steps per revolution.
+
+    * **Rate**: started on the orbit moved along the largest multiplier's eigenvector ``v`` (its real part; by
+      1e-4 c where it decays, 1e-5 c where it grows, see the comment below), the run's deviation stays in the plane of ``Re v``, ``Im v`` and its complex coordinate there, ``c``
+      with ``deviation = Re(c v)``, is multiplied by ``mu`` every period: ``|c_k| / |c_0| = |mu|^k``. Measured after
+      50 revolutions (fewer where ``|mu|^k`` would leave 1e-2 to 10), to 1e-3 relative (the orbit's error and the
+      film's nonlinearity over the deviation are each ~1e-4 of it).
+    * **Fate**: started on the orbit moved by 1e-5 c at the journal (no special direction), after 300 revolutions
+      the journal's deviation has grown where the orbit is unstable and decayed where it is stable, at the speeds
+      whose multiplier is not within 1 % of the circle (nearer it, the slower components of the mix still
+      dominate after 300 revolutions: |mu| = 1.0025 at 8,500 rev/min needs some 2,000).
+    """
+    rows = []
+    for rotor in (LC1, LC2):
+        for speed in np.linspace(1000.0, 14500.0, 10):
+            orb = periodic_orbit(rotor, speed, steps_per_rev=64)
+            m = orb.model
+            mp = _Map(m, speed, 2 * np.pi, 64, 0.99)
+            _, _, Phi = mp.run(orb.state, tangent=True)
+            lam, vec = np.linalg.eig(Phi)
+            k = int(np.argmax(np.abs(lam)))
+            mu, v = lam[k], vec[:, k] / np.max(np.abs(vec[:, k]))
+            n, w = m.n_dof, speed * np.pi / 30
+            # a decaying deviation starts at 1e-4 c and ends above 1e-6 c (the orbit's own error, 1e-10 c, stays
+            # below 1e-4 of it), a growing one starts at 1e-5 c and ends below 1e-4 c (the film's nonlinearity
+            # over it stays ~1e-4 relative): 50 revolutions, fewer where that needs it
+            start, bound = (1e-4, 1e-2) if abs(mu) < 1 else (1e-5, 10.0)
+            revs = int(min(50, np.log(bound) / np.log(abs(mu))))
+            z0 = orb.state + start * v.real
+            init = np.stack([z0[:n] * C, z0[n:] * C * w])
+            run = integrate(m, speed, revolutions=revs + 1, steps_per_rev=64, initial=init, dofs=orb.dofs)
+            basis = np.stack([v.real, -v.imag], axis=1)
+            coords = []
+            for rev in (0, revs):
+                zk = np.concatenate([run.q[64 * rev] / C, run.qdot[64 * rev] / (C * w)])
+                ab = np.linalg.lstsq(basis, zk - orb.state, rcond=None)[0]
+                coords.append(abs(complex(ab[0], ab[1])))
+            ratio = coords[1] / coords[0]
+            assert ratio == pytest.approx(abs(mu) ** revs, rel=1e-3), (speed, revs, ratio, abs(mu) ** revs)
+            fate = None
+            if abs(abs(mu) - 1) > 0.01:
+                init = np.stack([orb.q[0], orb.qdot[0]])
+                jx, jy = orb.film_dofs[0]
+                init[0, jx] += 1e-5 * C
+                r2 = integrate(m, speed, revolutions=300, steps_per_rev=64, initial=init, dofs=("x5", "y5"))
+                dev = np.hypot(r2.q[::64, 0] - orb.q[0, jx], r2.q[::64, 1] - orb.q[0, jy]) / C
+                fate = bool(dev[-1] > dev[0])
+                assert fate == (not orb.stable), (speed, dev[0], dev[-1])
+            rows.append((rotor.name[-14:], speed, abs(mu), ratio ** (1 / revs), fate))
+    print("\n" + "\n".join(f"{s:7.0f} |mu| {a:.5f}, measured {b:.5f}, grows: {f}" for _, s, a, b, f in rows))
 
 
 def test_two_films_symmetric_unbalance_gives_equal_orbits():
