@@ -380,12 +380,12 @@ def continue_branch(
                 x_new, lam_new, t_new = np.concatenate([x_end, [to]]), to, t_new
             except (ConvergenceError, _Stop):
                 pass
-            _events(run, y, t, ds, orbits[-1], orb, t_new, len(orbits) - 1, events, units)
+            _events(run, y, t, ds, orbits[-1], orb, lam_new, t_new, len(orbits) - 1, events)
             orbits.append(orb)
             values.append(lam_new)
             end, message = "range", f"reached {to:.6g} {units}"
             break
-        _events(run, y, t, ds, orbits[-1], orb, t_new, len(orbits) - 1, events, units)
+        _events(run, y, t, ds, orbits[-1], orb, lam_new, t_new, len(orbits) - 1, events)
         orbits.append(orb)
         values.append(lam_new)
         y, t = y_new, t_new
@@ -419,7 +419,7 @@ def _interp(x0: np.ndarray, x1: np.ndarray, at: float) -> np.ndarray:
 
 
 def _events(run: _Continuation, y: np.ndarray, t: np.ndarray, ds: float, a: PeriodicOrbit, b: PeriodicOrbit,
-            t_b: np.ndarray, index: int, events: list, units: str) -> None:
+            lam_b: float, t_b: np.ndarray, index: int, events: list) -> None:
     """Find, locate and append the bifurcations between two consecutive points (module docstring)."""
     turned = t[-1] * t_b[-1] < 0
     changed = _signature(a.floquet) != _signature(b.floquet)
@@ -435,7 +435,7 @@ def _events(run: _Continuation, y: np.ndarray, t: np.ndarray, ds: float, a: Peri
     def locate(test):
         lo, hi = 0.0, ds
         o_lo, o_hi = a, b
-        lam_lo, lam_hi = float(y[-1] * run.w[-1]), float(b_value)
+        lam_lo, lam_hi = float(y[-1] * run.w[-1]), float(lam_b)
         for _ in range(40):
             if abs(lam_hi - lam_lo) < tol:
                 break
@@ -450,9 +450,6 @@ def _events(run: _Continuation, y: np.ndarray, t: np.ndarray, ds: float, a: Peri
                 hi, o_hi, lam_hi = mid, o_m, lam_m
         return o_lo, o_hi, lam_lo, lam_hi
 
-    b_value = b.speed_rpm if run.fam.parameter is None else None
-    if b_value is None:
-        b_value = float((y + ds * t)[-1] * run.w[-1])
     if turned:
         o_lo, o_hi, lam_lo, lam_hi = locate(lambda o, tt: tt[-1] > 0)
         mu = o_hi.floquet
