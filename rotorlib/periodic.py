@@ -190,9 +190,16 @@ class _Map:
         fail_value = np.full(1, np.nan)
         fail_film = np.full(1, -1, dtype=np.int64)
         newton = np.zeros(1, dtype=np.int64)
-        _kernel(op.P, op.wc, op.ws, op.wg, op.Q, state0, g, self.period_tau / N, op.coef, N, 0, rec, op.fdofs,
-                op.rho, op.kinds, self.e_contact, self.e_wall, U, V, status, fail_step, fail_value, fail_film,
-                newton)
+        # one orbit is one "speed" of the parallel kernel: its thread pool would only wait (and, with another
+        # process on the other core, slow a branch down fourfold: 16 s against 4 s measured)
+        threads = numba.get_num_threads()
+        numba.set_num_threads(1)
+        try:
+            _kernel(op.P, op.wc, op.ws, op.wg, op.Q, state0, g, self.period_tau / N, op.coef, N, 0, rec, op.fdofs,
+                    op.rho, op.kinds, self.e_contact, self.e_wall, U, V, status, fail_step, fail_value, fail_film,
+                    newton)
+        finally:
+            numba.set_num_threads(threads)
         if status[0] != STATUS_OK:
             t = fail_step[0] * self.period_tau / N / op.omega[0]
             j = int(fail_film[0])
@@ -331,9 +338,11 @@ def _dof_labels(model: LinearModel) -> tuple[str, ...]:
     return tuple(out)
 
 
-def _orbit(mp: _Map, z: np.ndarray, autonomous: bool, iterations: int, names: tuple[str, ...]) -> PeriodicOrbit:
-    """The result record of a converged orbit (one more period with the monodromy at the solution)."""
-    U, V, Phi = mp.run(z, tangent=True)
+def _orbit(mp: _Map, z: np.ndarray, autonomous: bool, iterations: int, names: tuple[str, ...],
+           run: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None) -> PeriodicOrbit:
+    """The result record of a converged orbit: its period ``run`` (``U, V, Phi`` at ``z``), or one more period
+    with the monodromy at the solution."""
+    U, V, Phi = run if run is not None else mp.run(z, tangent=True)
     mu = np.linalg.eigvals(Phi)
     mu = mu[np.argsort(-np.abs(mu), kind="stable")]
     op, model = mp.op, mp.model
@@ -407,6 +416,7 @@ class _Family:
         n2 = self.n2
         mp = self.map(lam_v, T)
         U, V, Phi = mp.run(z, tangent=True)
+        self._last = ((z.tobytes(), T, lam_v), (U, V, Phi))  # the orbit record at a solution reuses this period
         g = np.concatenate([U[-1], V[-1]]) - z
         J = np.zeros((self.n_eq, len(x)))
         J[:n2, :n2] = Phi - np.eye(n2)
@@ -424,7 +434,11 @@ class _Family:
 
     def orbit(self, x: np.ndarray, iterations: int, lam: float | None = None) -> PeriodicOrbit:
         z, T, lam_v = self.split(x, lam)
-        return _orbit(self.map(lam_v, T), z, self.autonomous, iterations, self.names)
+        key, run = self._last
+        return _orbit(self.map(lam_v, T), z, self.autonomous, iterations, self.names,
+                      run if key == (z.tobytes(), T, lam_v) else None)
+
+    _last: tuple = ((None, None, None), None)
 
 
 def _newton(residual: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]], x0: np.ndarray,
