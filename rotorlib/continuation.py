@@ -323,8 +323,7 @@ def continue_branch(
     max_points = checks.positive_int(max_points, where, "max_points", low=2)
     checks.choice(on_stop, ("warn", "raise"), where, "on_stop")
     fam = _Family(start.model, start.autonomous, start.steps, contact_eccentricity, parameter=param,
-                  speed_rpm=start.speed_rpm)
-    fam._period_revs = start.period_revs
+                  speed_rpm=start.speed_rpm, period_revs=start.period_revs)
     x0 = np.concatenate([start.state, [2 * np.pi * start.period_revs] if start.autonomous else [], [lam0]])
     direction = 1.0 if to > lam0 else -1.0
     run = _Continuation(fam, x0, scale, step, direction)

@@ -366,8 +366,9 @@ class _Family:
     """
 
     def __init__(self, model: LinearModel, autonomous: bool, steps: int, contact_eccentricity: float,
-                 parameter=None, speed_rpm: float | None = None):
+                 parameter=None, speed_rpm: float | None = None, period_revs: float = 1.0):
         self.model, self.autonomous, self.steps = model, autonomous, int(steps)
+        self.period_revs = float(period_revs)  # a forced orbit's period (a self-excited cycle's is an unknown)
         self.e_contact, self.parameter, self.speed_rpm = float(contact_eccentricity), parameter, speed_rpm
         self.n2 = 2 * model.n_dof
         self.pin = model.film_dofs()[0][0] + model.n_dof
@@ -403,12 +404,10 @@ class _Family:
     def split(self, x: np.ndarray, lam: float | None = None) -> tuple[np.ndarray, float, float]:
         """``(z, T, lam)`` of an unknown vector (``lam`` given when it is not among the unknowns)."""
         z = x[:self.n2]
-        T = float(x[self.n2]) if self.autonomous else 2 * np.pi * self._period_revs
+        T = float(x[self.n2]) if self.autonomous else 2 * np.pi * self.period_revs
         if lam is None:
             lam = float(x[-1])
         return z, T, lam
-
-    _period_revs = 1.0
 
     def equations(self, x: np.ndarray, lam: float | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Residual ``(n_eq,)`` and Jacobian ``(n_eq, len(x))``; ``lam`` given: it is fixed (not in ``x``)."""
@@ -600,8 +599,8 @@ def periodic_orbit(
                               contact_eccentricity, offset)
         except _Stop as stop:
             raise stop.error from None
-    fam = _Family(m, autonomous, max(8, round(steps_per_rev * T / (2 * np.pi))), contact_eccentricity)
-    fam._period_revs = period_revs
+    fam = _Family(m, autonomous, max(8, round(steps_per_rev * T / (2 * np.pi))), contact_eccentricity,
+                  period_revs=period_revs)
     label = f"{where} at {speed:g} rev/min"
     try:
         if autonomous and not isinstance(guess, PeriodicOrbit):
