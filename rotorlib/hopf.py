@@ -110,7 +110,7 @@ from .description import JournalBearing, Rotor
 from .errors import InputError
 from .model import LinearModel
 from .stability import Threshold, rigid_rotor_model, rigid_rotor_threshold, threshold_speed
-from .statics import _model, static_equilibrium
+from .statics import _film_model, static_equilibrium
 
 __all__ = [
     "BalancedField",
@@ -391,12 +391,7 @@ class BalancedField:
 
 
 def _oil_model(rotor: Rotor | LinearModel, model: str, where: str) -> LinearModel:
-    m = _model(rotor, model, where)
-    if not m.films:
-        raise InputError(f"{m.rotor.name}: {where}: the rotor has no oil film, so its field is linear and has no "
-                         "Hopf normal form: allowed: a rotor with one or more oil films ([[bearings]] entry with "
-                         "model = 'short', or [journal])")
-    return m
+    return _film_model(rotor, model, where, "so its field is linear and has no Hopf normal form")
 
 
 def balanced_field(rotor: Rotor | LinearModel, speed_rpm: float, model: str = "lmm",

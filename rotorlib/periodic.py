@@ -41,6 +41,7 @@ from .errors import ContactError, DivergenceError, InputError, RotorlibError
 from .filmstep import CONTACT_ECCENTRICITY, STATUS_OK, wall_limit
 from .model import LinearModel, build_model
 from .newmark import _contact_error, _kernel, step_operators
+from .statics import _film_model, static_equilibrium
 
 __all__ = ["ConvergenceError", "PeriodicOrbit", "periodic_orbit"]
 
@@ -487,20 +488,12 @@ def _newton(residual: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]], x0:
 
 
 def _model_for(rotor: Rotor | LinearModel, model: str, where: str) -> LinearModel:
-    checks.rotor(rotor, where)
-    m = rotor if isinstance(rotor, LinearModel) else build_model(rotor, checks.choice(model, ("lmm", "fem"), where,
-                                                                                      "model"), "oil")
-    if m.journal != "oil" or not m.films:
-        raise InputError(f"{where}: the model has no oil film acting as a nonlinear force: allowed: a rotor with "
-                         "at least one oil film, built with journal='oil'")
-    return m
+    return _film_model(rotor, model, where, "shooting integrates the films as nonlinear forces")
 
 
 def _start_guess(m: LinearModel, speed_rpm: float, period_tau: float, steps: int, transient: int,
                  e_contact: float, offset: tuple[float, float]) -> np.ndarray:
     """A start for Newton: ``transient`` periods of the map from the static equilibrium (plus an offset)."""
-    from .statics import static_equilibrium
-
     eq = static_equilibrium(m, speed_rpm)
     c = m.films[0].clearance
     z = np.concatenate([eq.q / c, np.zeros(m.n_dof)])

@@ -143,6 +143,16 @@ def _model(rotor: Rotor | LinearModel, model: str, where: str) -> LinearModel:
     return m
 
 
+def _film_model(rotor: Rotor | LinearModel, model: str, where: str, why: str) -> LinearModel:
+    """:func:`_model`, refusing a rotor without an oil film (``why``: what a film is needed for)."""
+    m = _model(rotor, checks.choice(model, ("lmm", "fem"), where, "model") if not isinstance(rotor, LinearModel)
+               else model, where)
+    if not m.films:
+        raise InputError(f"{m.rotor.name}: {where}: the rotor has no oil film ({why}): allowed: a rotor with one or "
+                         "more oil films ([[bearings]] entry with model = 'short', or [journal])")
+    return m
+
+
 def static_equilibrium(rotor: Rotor | LinearModel, speed_rpm: float, model: str = "lmm", *,
                        contact_eccentricity: float = 1.0) -> StaticEquilibrium:
     """Static equilibrium of the rotor at a speed: every oil film at once, under gravity and the static loads.

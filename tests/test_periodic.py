@@ -214,8 +214,10 @@ def test_bad_input_one_line_each():
         periodic_orbit(LC1, 3000.0, guess=np.zeros(3))
     with pytest.raises(InputError, match="speed_rpm"):
         periodic_orbit(LC1, -3.0)
-    with pytest.raises(InputError, match="no oil film"):
+    with pytest.raises(InputError, match="journal='spring'"):
         periodic_orbit(rl.build_model(LC1, "lmm", "spring"), 3000.0)
+    with pytest.raises(InputError, match="no oil film"):
+        periodic_orbit(rl.load_rotor("data/case1_friswell.toml"), 3000.0)
     # a start with the journal outside its bearing: contact at t = 0, with the speed in the message
     bad = np.zeros(40)
     bad[8] = 1.2
