@@ -431,10 +431,10 @@ def _events(run: _Continuation, y: np.ndarray, t: np.ndarray, ds: float, a: Peri
         x_s = y_s * run.w
         return run.fam.orbit(x_s, it), run.tangent(Jy, t), float(x_s[-1])
 
-    def locate(test):
-        lo, hi = 0.0, ds
-        o_lo, o_hi = a, b
-        lam_lo, lam_hi = float(y[-1] * run.w[-1]), float(lam_b)
+    def locate(test, lo=0.0, o_lo=a, t_lo=t, lam_lo=float(y[-1] * run.w[-1])):
+        """Bisect ``[lo, ds]`` of the step for where ``test`` changes from its value at ``lo``."""
+        hi, o_hi, lam_hi, t_hi = ds, b, float(lam_b), t_b
+        ref = test(o_lo, t_lo)
         for _ in range(40):
             if abs(lam_hi - lam_lo) < tol:
                 break
@@ -443,30 +443,38 @@ def _events(run: _Continuation, y: np.ndarray, t: np.ndarray, ds: float, a: Peri
                 o_m, t_m, lam_m = at(mid)
             except (ConvergenceError, _Stop):
                 break
-            if test(o_m, t_m) == test(a, t):
+            if test(o_m, t_m) == ref:
                 lo, o_lo, lam_lo = mid, o_m, lam_m
             else:
-                hi, o_hi, lam_hi = mid, o_m, lam_m
-        return o_lo, o_hi, lam_lo, lam_hi
+                hi, o_hi, lam_hi, t_hi = mid, o_m, lam_m, t_m
+        return o_lo, o_hi, lam_lo, lam_hi, hi, t_hi
 
+    found = []
     if turned:
-        o_lo, o_hi, lam_lo, lam_hi = locate(lambda o, tt: tt[-1] > 0)
+        o_lo, o_hi, lam_lo, lam_hi, s_hi, _ = locate(lambda o, tt: tt[-1] > 0)
         mu = o_hi.floquet
         m = complex(mu[int(np.argmin(np.abs(mu - 1.0)))])
-        events.append(Bifurcation("fold", 0.5 * (lam_lo + lam_hi), o_hi.speed_rpm, m, o_hi, index))
-    if changed:
-        kind, _ = _crossing(a, b)
-        if turned and kind == "fold":
-            return
-        o_lo, o_hi, lam_lo, lam_hi = locate(lambda o, tt: _signature(o.floquet))
+        found.append((s_hi, Bifurcation("fold", 0.5 * (lam_lo + lam_hi), o_hi.speed_rpm, m, o_hi, index)))
+    # every change of the count within the step, one after the other (two crossings can share a step: loading
+    # condition 2 near 2,930 rev/min, a real multiplier back inside, then a complex pair out); crossings that
+    # cancel within one step (one in, one out) are not seen: the step's cap (100 rev/min by default) bounds them
+    s_left, o_left, t_left, lam_left = 0.0, a, t, float(y[-1] * run.w[-1])
+    for _ in range(len(b.multipliers)):
+        if not changed or _signature(o_left.floquet) == _signature(b.floquet):
+            break
+        o_lo, o_hi, lam_lo, lam_hi, s_hi, t_hi = locate(lambda o, tt: _signature(o.floquet), s_left, o_left,
+                                                        t_left, lam_left)
         kind, m = _crossing(o_lo, o_hi)
-        if turned and kind == "fold":  # the fold's own multiplier, found above
-            return
-        # interpolate the crossing in |mu| - 1 between the bracket's ends
-        d_lo = _nearest_circle(o_lo.floquet) - 1.0
-        d_hi = _nearest_circle(o_hi.floquet) - 1.0
-        f = d_lo / (d_lo - d_hi) if d_lo != d_hi else 0.5
-        events.append(Bifurcation(kind, lam_lo + f * (lam_hi - lam_lo), o_hi.speed_rpm, m, o_hi, index))
+        if not (turned and kind == "fold"):  # a fold's own multiplier is the fold found above
+            # interpolate the crossing in |mu| - 1 between the bracket's ends
+            d_lo = _nearest_circle(o_lo.floquet) - 1.0
+            d_hi = _nearest_circle(o_hi.floquet) - 1.0
+            f = d_lo / (d_lo - d_hi) if d_lo != d_hi else 0.5
+            found.append((s_hi, Bifurcation(kind, lam_lo + f * (lam_hi - lam_lo), o_hi.speed_rpm, m, o_hi, index)))
+        if s_hi >= ds:  # the bracket closed on the step's end
+            break
+        s_left, o_left, t_left, lam_left = s_hi, o_hi, t_hi, lam_hi
+    events.extend(e for _, e in sorted(found, key=lambda p: p[0]))
 
 
 def _nearest_circle(mu: np.ndarray) -> float:

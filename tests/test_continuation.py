@@ -55,6 +55,10 @@ def test_located_bifurcations_change_the_stability(lc2_branch):
     kinds = [e.kind for e in b.events]
     print("\n" + "; ".join(f"{e.kind} {e.value:.1f}" for e in b.events))
     assert "neimark-sacker" in kinds
+    # two crossings 20 rev/min apart, inside one step of the branch: a real multiplier back inside near 2,930, a
+    # complex pair out near 2,950 (128 steps per revolution: 2,931.5 and 2,951.8); both are listed
+    near = [e.kind for e in b.events if 2900 < e.value < 2980]
+    assert near == ["period-doubling", "neimark-sacker"], near
     for e in b.events:
         assert abs(abs(e.multiplier) - 1) < 2e-3
         lo = periodic_orbit(LC2, e.value - 1.0, steps_per_rev=64, guess=e.orbit)
