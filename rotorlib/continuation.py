@@ -36,7 +36,7 @@ from .errors import ContactError, InputError, RotorlibError, RotorlibWarning
 from .filmstep import CONTACT_ECCENTRICITY, wall_limit
 from .model import LinearModel
 from .parameters import parameter as _parameter
-from .periodic import ConvergenceError, PeriodicOrbit, _Family, _model_for, _newton, _Stop
+from .periodic import ConvergenceError, PeriodicOrbit, _Family, _model_for, _newton, _Stop, start_motion
 
 __all__ = ["Bifurcation", "Branch", "BranchStoppedWarning", "ContinuationError", "continue_branch",
            "self_excited_branch"]
@@ -324,6 +324,8 @@ def continue_branch(
     checks.choice(on_stop, ("warn", "raise"), where, "on_stop")
     fam = _Family(start.model, start.autonomous, start.steps, contact_eccentricity, parameter=param,
                   speed_rpm=start.speed_rpm, period_revs=start.period_revs)
+    if start.autonomous:  # each step's phase condition: the last point's start and its motion there
+        fam.phase = (start.state, start_motion(start))
     x0 = np.concatenate([start.state, [2 * np.pi * start.period_revs] if start.autonomous else [], [lam0]])
     direction = 1.0 if to > lam0 else -1.0
     run = _Continuation(fam, x0, scale, step, direction)
@@ -388,6 +390,8 @@ def continue_branch(
         orbits.append(orb)
         values.append(lam_new)
         y, t = y_new, t_new
+        if fam.autonomous:
+            fam.phase = (orb.state, start_motion(orb))
         ds = ds * 1.5 if it <= 4 else (ds * 0.7 if it >= 7 else ds)
     branch = Branch(name, units, np.array(values), tuple(orbits), tuple(events), end, message, _hopf)
     if end in ("wall", "convergence"):

@@ -339,6 +339,15 @@ def _dof_labels(model: LinearModel) -> tuple[str, ...]:
     return tuple(out)
 
 
+def start_motion(orb: PeriodicOrbit) -> np.ndarray:
+    """``d[u, u']/dtau`` at the start of a periodic orbit (over ``c``, per tau): ``u'`` itself, and ``u''`` by the
+    central difference across the period's end (second order in the step)."""
+    c, w = orb.clearance_m, orb.speed_rpm * np.pi / 30
+    dtau = 2 * np.pi * orb.period_revs / orb.steps
+    V = orb.qdot / (c * w)
+    return np.concatenate([V[0], (V[1] - V[-2]) / (2 * dtau)])
+
+
 def _orbit(mp: _Map, z: np.ndarray, autonomous: bool, iterations: int, names: tuple[str, ...],
            run: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None) -> PeriodicOrbit:
     """The result record of a converged orbit: its period ``run`` (``U, V, Phi`` at ``z``), or one more period
@@ -360,7 +369,7 @@ class _Family:
     """The shooting equations of a family of orbits of one rotor, along a parameter ``lam``.
 
     Unknowns ``x = [z (2n), T (self-excited only), lam]``; equations ``Phi(z) - z = 0`` and, for a self-excited
-    cycle, the phase condition ``u'_pin = 0`` (the first film's x velocity: an extremum of its x motion). ``lam``
+    cycle, a phase condition (:attr:`phase`). ``lam``
     is the speed (rev/min) when ``parameter`` is None, else that description parameter's value at the fixed
     ``speed_rpm``. :meth:`equations` gives the residual and its Jacobian: the monodromy for ``z`` (exact), one-sided
     differences (:data:`FD_STEP`) for ``T`` and ``lam``.
@@ -374,6 +383,11 @@ class _Family:
         self.n2 = 2 * model.n_dof
         self.pin = model.film_dofs()[0][0] + model.n_dof
         self.names = tuple(j.name for j in model.films)
+        # the phase condition of a self-excited cycle: None pins the first film's x velocity (an extremum of its x
+        # motion: two per cycle, its maximum and its minimum), or (z_ref, zdot_ref) asks the start to lie on the
+        # hyperplane through a neighbouring cycle's start normal to its motion there (continuation: one solution
+        # near the reference, so that a step cannot jump to the other extremum)
+        self.phase: tuple[np.ndarray, np.ndarray] | None = None
         self._models: dict[float, LinearModel] = {}
         self._maps: dict[tuple[float, float], _Map] = {}
 
@@ -424,8 +438,13 @@ class _Family:
             dT = FD_STEP * T
             U2, V2, _ = self.map(lam_v, T + dT).run(z, tangent=False)
             J[:n2, n2] = (np.concatenate([U2[-1], V2[-1]]) - z - g) / dT
-            J[n2, self.pin] = 1.0
-            g = np.concatenate([g, [z[self.pin]]])
+            if self.phase is None:
+                J[n2, self.pin] = 1.0
+                g = np.concatenate([g, [z[self.pin]]])
+            else:
+                z_ref, zdot = self.phase
+                J[n2, :n2] = zdot
+                g = np.concatenate([g, [zdot @ (z - z_ref)]])
         if lam is None:
             dl = FD_STEP * max(abs(lam_v), 1e-3)
             U2, V2, _ = self.map(lam_v + dl, T).run(z, tangent=False)
