@@ -97,8 +97,11 @@ def test_hopf_switch_on_the_jeffcott():
     assert b.orbits[0].radius() < 0.05 and not b.stable[0]
     fold = b.first("fold")
     assert fold is not None and fold.value < th.speed_rpm
-    second = np.sort(np.abs(fold.orbit.multipliers - 1))[1]
-    assert second < 0.02
+    # every turning point is a fold of the cycle: a second multiplier at 1 (the first is the shift along the
+    # cycle); a turning point without one would be the continuation retracing its own path
+    for e in b.events:
+        if e.kind == "fold":
+            assert np.sort(np.abs(e.orbit.multipliers - 1))[1] < 0.02, e.value
     assert b.stable[-1] and b.radius()[-1] > 0.5
 
 
