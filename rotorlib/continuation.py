@@ -142,7 +142,7 @@ class Branch:
         return np.array([abs(o.largest_multiplier) for o in self.orbits])
 
     def radius(self, film: int = 0) -> np.ndarray:
-        """Each orbit's radius about its mean at a film, over that film's clearance."""
+        """Each orbit's radius at a film (:meth:`PeriodicOrbit.radius`: half its largest extent), over its clearance."""
         return np.array([o.radius(film) for o in self.orbits])
 
     def eccentricity(self, film: int = 0) -> np.ndarray:

@@ -298,10 +298,16 @@ class PeriodicOrbit:
         return complex(mu[int(np.argmax(np.abs(mu)))])
 
     def radius(self, film: int = 0) -> float:
-        """The orbit's largest distance from its own mean at a film's journal, over that film's clearance."""
+        """Half the orbit's largest extent at a film's journal (half its largest peak-to-peak in any direction), over
+        that film's clearance: a circle's radius, an ellipse's semi-major axis.
+
+        (Not the largest distance from the orbit's time mean: a kidney-shaped whip cycle's mean lies far off its
+        middle, 0.23 c on the rig's at its fold, where that distance reaches 1.07 c with e/c at most 0.89.)
+        """
         ix, iy = self.film_dofs[film]
-        x, y = self.q[:-1, ix], self.q[:-1, iy]
-        return float(np.max(np.hypot(x - x.mean(), y - y.mean())) / self._clearance(film))
+        p = self.q[:-1, [ix, iy]]
+        d = np.max(np.hypot(p[:, None, 0] - p[None, :, 0], p[:, None, 1] - p[None, :, 1]))
+        return float(d / 2 / self._clearance(film))
 
     def eccentricity(self, film: int = 0) -> float:
         """The largest eccentricity ratio the orbit reaches at a film."""
