@@ -69,11 +69,22 @@ def time_branch(cfg: dict, repeats: int) -> dict:
         b = rl.continue_branch(start, cfg["stop"], step=cfg["step"])
         walls.append(time.perf_counter() - t)
         cpus.append(cpu_s() - c)
-    unstable = [(round(float(b.values[i]), 1), round(float(b.values[j - 1]), 1))
-                for i, j, stable in b.segments() if not stable]
     return {"walls": walls, "cpus": cpus, "n_orbits": len(b.orbits), "end": b.end,
-            "events": [[e.kind, round(e.value, 1)] for e in b.events], "unstable_stretches_rpm": unstable,
+            "events": [[e.kind, round(e.value, 1)] for e in b.events], "unstable_stretches_rpm": unstable(b),
             "shooting_iterations_mean": round(float(np.mean([o.iterations for o in b.orbits])), 2)}
+
+
+def unstable(b: rl.Branch) -> list[list[float]]:
+    """Each unstable stretch, its ends at the located bifurcations (or the branch's ends), rev/min."""
+    n, out = len(b.orbits), []
+    for first, stop, stable in b.segments():
+        if stable:
+            continue
+        last = n - 1 if stop == n else stop - 2  # a stretch before the end shares its next (stable) point
+        lo = next((e.value for e in b.events if e.after == first - 1), b.values[first])
+        hi = next((e.value for e in reversed(b.events) if e.after == last), b.values[last])
+        out.append([round(float(lo), 1), round(float(hi), 1)])
+    return out
 
 
 def time_cascade(cfg: dict) -> dict:
