@@ -29,7 +29,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle
 
-from .continuation import Branch
+from .continuation import Bifurcation, Branch
 from .errors import InputError
 from .periodic import PeriodicOrbit
 from .plots import MODE_COLOURS, subplots
@@ -56,7 +56,7 @@ EVENT_MARKERS: dict[str, str] = {"fold": "o", "period-doubling": "s", "neimark-s
 _EVENT_NAMES = {"fold": "fold (multiplier +1)", "period-doubling": "period doubling (-1)",
                 "neimark-sacker": "Neimark-Sacker (complex pair)"}
 
-QUANTITIES = ("radius", "eccentricity", "peak-to-peak")
+QUANTITIES = ("radius", "eccentricity", "peak-to-peak", "frequency-ratio")
 """What :func:`plot_branches` draws against the parameter."""
 
 # reference lines: grey shades and dash patterns, so that they read apart from the branches' colours
@@ -90,6 +90,8 @@ def _quantity(quantity: str, film: int, dof: str | None, where: str):
         return f"Peak-to-peak {dof} (um)", lambda o: o.peak_to_peak(dof) * 1e6
     if quantity == "radius":
         return "Orbit radius about its mean / c", lambda o: o.radius(film)
+    if quantity == "frequency-ratio":
+        return "Orbit frequency / running frequency", lambda o: 1.0 / o.period_revs
     return "Largest eccentricity ratio e / c", lambda o: o.eccentricity(film)
 
 
@@ -104,8 +106,9 @@ def plot_branches(
     film: int = 0,
     dof: str | None = None,
     references: Mapping[str, float] | Sequence[tuple[str, float]] = (),
-    events: bool = True,
+    events: bool | Sequence[Bifurcation] = True,
     log: bool = False,
+    legend: bool = True,
     ax: Axes | None = None,
     title: str | None = None,
 ) -> Figure:
@@ -121,16 +124,21 @@ def plot_branches(
     branches
         A :class:`~rotorlib.continuation.Branch`, a list of them, or a mapping label -> branch (the legend's
         labels).
-    quantity : {"radius", "eccentricity", "peak-to-peak"}
+    quantity : {"radius", "eccentricity", "peak-to-peak", "frequency-ratio"}
         The orbit's radius about its mean at film ``film``, over that film's clearance (the journal's whirl
-        amplitude); its largest eccentricity ratio; or the peak-to-peak displacement of DOF ``dof`` in um.
+        amplitude); its largest eccentricity ratio; the peak-to-peak displacement of DOF ``dof`` in um; or its
+        frequency over the running frequency, ``1 / period_revs`` (the whirl ratio of a self-excited cycle: it
+        separates the passes of a branch that folds back and forth over close amplitudes).
     references
         Vertical reference lines, label -> parameter value (e.g. ``{"paper, Table 5: 2,730": 2730.0}``), drawn
         in grey and named in the legend.
     events
-        Mark the bifurcations.
+        Mark every branch's bifurcations (True), none (False), or only those given (events of the branches
+        drawn, e.g. leaving out a fold whose multiplier is not near +1).
     log
         Logarithmic amplitude axis.
+    legend
+        Draw the legend (right of the axes); False, e.g., on all but one of several panels.
 
     Examples
     --------
@@ -151,6 +159,9 @@ def plot_branches(
     """
     where = "plot_branches"
     items = _branches(branches, where)
+    if not isinstance(events, bool) and not (isinstance(events, Sequence)
+                                             and all(isinstance(e, Bifurcation) for e in events)):
+        raise InputError(f"{where}: events = {events!r:.60}: allowed: True, False or a list of Bifurcation")
     ylabel, value = _quantity(quantity, film, dof, where)
     refs = list(references.items()) if isinstance(references, Mapping) else list(references)
     for ref in refs:
@@ -171,8 +182,8 @@ def plot_branches(
             ax.plot(x[first:stop], y[first:stop], STABLE_STYLE if stable else UNSTABLE_STYLE, color=colour,
                     lw=1.4, label=f"_branch {label} {'stable' if stable else 'unstable'}")
         handles.append(Line2D([], [], color=colour, lw=1.4, label=label))
-        if events:
-            for e in b.events:
+        if events is not False:
+            for e in (b.events if events is True else [e for e in b.events if any(e is g for g in events)]):
                 ax.plot([e.value], [value(e.orbit)], ls="", marker=EVENT_MARKERS[e.kind], ms=7, mfc=colour,
                         mec="k", mew=0.9, zorder=5, label=f"_event {e.kind}")
                 if e.kind not in kinds:
@@ -190,7 +201,8 @@ def plot_branches(
     first = next(iter(items.values()))
     ax.set_xlabel(_axis_label(first))
     ax.set_ylabel(ylabel)
-    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0, fontsize=8)
+    if legend:
+        ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0, fontsize=8)
     if title:
         ax.set_title(title)
     return fig
@@ -345,7 +357,7 @@ def plot_periodic_orbits(
         if not 0 <= film < len(o.film_dofs):
             raise InputError(f"{where}: film = {film!r}: allowed: 0 to {len(o.film_dofs) - 1}")
         ix, iy = o.film_dofs[film]
-        c = o._clearance(film)
+        c = o.model.films[film].clearance if o.model is not None else o.clearance_m
         x, y = o.q[:, ix] / c, o.q[:, iy] / c
         colour = MODE_COLOURS[k % len(MODE_COLOURS)]
         ax.plot(x, y, STABLE_STYLE if o.stable else UNSTABLE_STYLE, color=colour, lw=1.3,

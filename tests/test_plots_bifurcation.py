@@ -114,6 +114,10 @@ def test_the_legend_names_what_is_drawn(rig_branch, jeff_branch):
     assert [ln.get_xdata()[0] for ln in vlines] == list(refs.values())
     for ln, h in zip(vlines, handles[6:], strict=True):
         assert ln.get_linestyle() == h.get_linestyle() and ln.get_color() == h.get_color()
+    # only the events given are marked, and only their kinds named
+    ax3 = plot_branches({"loading 1": rig_branch, "Jeffcott": jeff_branch}, events=list(jeff_branch.events)).axes[0]
+    assert [ln.get_marker() for ln in _event_lines(ax3)] == [EVENT_MARKERS["fold"]]
+    assert "period doubling (-1)" not in [t.get_text() for t in ax3.get_legend().get_texts()]
     # without events no event markers and no kinds in the legend
     ax2 = plot_branches(rig_branch, events=False).axes[0]
     assert not _event_lines(ax2)
@@ -128,6 +132,18 @@ def test_axes_state_their_units(rig_branch):
     np.testing.assert_allclose(ys, rig_branch.peak_to_peak("y5") * 1e6, rtol=1e-12)
     assert plot_branches(rig_branch, quantity="eccentricity").axes[0].get_ylabel() == \
         "Largest eccentricity ratio e / c"
+
+
+def test_frequency_ratio_separates_a_self_excited_branch_and_panels_can_share_a_legend(jeff_branch):
+    _, (left, right) = plt.subplots(1, 2)
+    plot_branches(jeff_branch, ax=left, legend=False)
+    plot_branches(jeff_branch, quantity="frequency-ratio", ax=right)
+    assert left.get_legend() is None and right.get_legend() is not None
+    ys = np.concatenate([ln.get_ydata()[(1 if k else 0):] for k, ln in enumerate(_branch_lines(right))])
+    np.testing.assert_allclose(ys, 1 / jeff_branch.periods_revs, rtol=1e-12)
+    assert right.get_ylabel() == "Orbit frequency / running frequency"
+    # the Jeffcott rotor whirls at about half speed
+    assert np.all(np.abs(ys - 0.5) < 0.05)
 
 
 def test_multipliers_are_the_orbits_own_with_the_unit_circle(rig_branch, jeff_branch):
@@ -192,6 +208,8 @@ def test_bad_input_is_refused_with_one_message(rig_branch):
         plot_branches([])
     with pytest.raises(InputError, match="references: entry"):
         plot_branches(rig_branch, references=[("no value", None)])
+    with pytest.raises(InputError, match="events = 'fold'"):
+        plot_branches(rig_branch, events="fold")
     with pytest.raises(InputError, match="a Branch needs speeds_rpm"):
         plot_multipliers(rig_branch)
     with pytest.raises(InputError, match="plot_multipliers: orbits"):
