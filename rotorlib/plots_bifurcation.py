@@ -386,8 +386,9 @@ def plot_deviation_growth(
     ----------
     curves
         label -> ``(periods, deviation, mu)``: the deviation over c once per period of the orbit, and the
-        modulus of the orbit's largest multiplier; the prediction ``deviation[0] |mu|^n`` is drawn dotted in
-        the same colour. A curve whose multiplier lies outside the circle is drawn dashed, as on a branch.
+        modulus of the orbit's largest multiplier. The prediction ``|mu|^n`` is drawn dotted in the same colour
+        through the middle sample (the first revolutions also carry the other multipliers' shares). A curve whose
+        multiplier lies outside the circle is drawn dashed, as on a branch.
 
     Examples
     --------
@@ -417,12 +418,15 @@ def plot_deviation_growth(
         colour = MODE_COLOURS[k % len(MODE_COLOURS)]
         ax.plot(n, dev, STABLE_STYLE if mu < 1 else UNSTABLE_STYLE, color=colour, lw=1.3,
                 label=f"{label}, |mu|max {mu:.3f}")
-        ax.plot(n, dev[0] * mu ** (n - n[0]), ":", color=colour, lw=1.1, label="_prediction")
+        # through the middle sample: by then the other multipliers' shares have died out (or nearly), so the
+        # slopes compare where the largest multiplier rules
+        m = len(n) // 2
+        ax.plot(n, dev[m] * mu ** (n - n[m]), ":", color=colour, lw=1.1, label="_prediction")
     ax.set_yscale("log")
     ax.set_xlabel("Periods after the perturbation")
     ax.set_ylabel("Deviation from the orbit / c")
     handles = ax.get_legend_handles_labels()[0] + [
-        Line2D([], [], color="k", ls=":", lw=1.1, label="|mu|max^n from the first point")]
+        Line2D([], [], color="k", ls=":", lw=1.1, label="|mu|max^n through the middle point")]
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0, fontsize=8)
     if title:
         ax.set_title(title)

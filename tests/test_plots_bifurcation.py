@@ -189,9 +189,11 @@ def test_orbits_are_drawn_over_the_clearance_in_their_stability(rig_branch):
     assert (ax.get_xlabel(), ax.get_ylabel()) == ("x / c", "y / c")
 
 
-def test_deviation_growth_draws_the_prediction_from_the_first_point():
-    n = np.arange(0.0, 21.0, 2.0)
-    ax = plot_deviation_growth({"grows": (n, 1e-4 * 1.05**n, 1.05 + 0j)}).axes[0]
+def test_deviation_growth_draws_the_prediction_through_the_middle_point():
+    n = np.arange(0.0, 21.0)
+    dev = 1e-4 * 1.05**n
+    dev[:3] *= 0.1  # a faster part at first, as the other multipliers give: the prediction ignores it
+    ax = plot_deviation_growth({"grows": (n, dev, 1.05 + 0j)}).axes[0]
     measured, predicted = ax.lines[:2]
     assert measured.get_linestyle() == UNSTABLE_STYLE and predicted.get_linestyle() == ":"
     np.testing.assert_allclose(predicted.get_ydata(), 1e-4 * 1.05**n, rtol=1e-12)
