@@ -16,6 +16,9 @@ Contents
     Journal orbits over one period inside the clearance circle.
 :func:`plot_deviation_growth`
     Deviation of perturbed integrations from their orbits per revolution, beside ``|mu|^n``.
+:func:`plot_criticality`
+    First Lyapunov coefficient of the rigid rotor's Hopf point against eccentricity ratio, sub- and supercritical
+    sides and the switch marked (:class:`rotorlib.hopf.RigidCriticality`).
 """
 
 from __future__ import annotations
@@ -31,6 +34,7 @@ from matplotlib.patches import Circle
 
 from .continuation import Bifurcation, Branch
 from .errors import InputError
+from .hopf import RigidCriticality
 from .periodic import PeriodicOrbit
 from .plots import MODE_COLOURS, subplots
 
@@ -40,6 +44,7 @@ __all__ = [
     "STABLE_STYLE",
     "UNSTABLE_STYLE",
     "plot_branches",
+    "plot_criticality",
     "plot_deviation_growth",
     "plot_multipliers",
     "plot_periodic_orbits",
@@ -89,7 +94,7 @@ def _quantity(quantity: str, film: int, dof: str | None, where: str):
             raise InputError(f"{where}: quantity = 'peak-to-peak' needs dof: allowed: a DOF label such as 'x5'")
         return f"Peak-to-peak {dof} (um)", lambda o: o.peak_to_peak(dof) * 1e6
     if quantity == "radius":
-        return "Orbit radius about its mean / c", lambda o: o.radius(film)
+        return "Orbit radius (half its largest extent) / c", lambda o: o.radius(film)
     if quantity == "frequency-ratio":
         return "Orbit frequency / running frequency", lambda o: 1.0 / o.period_revs
     return "Largest eccentricity ratio e / c", lambda o: o.eccentricity(film)
@@ -125,7 +130,8 @@ def plot_branches(
         A :class:`~rotorlib.continuation.Branch`, a list of them, or a mapping label -> branch (the legend's
         labels).
     quantity : {"radius", "eccentricity", "peak-to-peak", "frequency-ratio"}
-        The orbit's radius about its mean at film ``film``, over that film's clearance (the journal's whirl
+        The orbit's radius at film ``film`` (half its largest extent,
+        :meth:`~rotorlib.periodic.PeriodicOrbit.radius`), over that film's clearance (the journal's whirl
         amplitude); its largest eccentricity ratio; the peak-to-peak displacement of DOF ``dof`` in um; or its
         frequency over the running frequency, ``1 / period_revs`` (the whirl ratio of a self-excited cycle: it
         separates the passes of a branch that folds back and forth over close amplitudes).
@@ -150,7 +156,7 @@ def plot_branches(
     >>> fig = plot_branches({"loading 1": b}, references={"paper": 2730.0})
     >>> ax = fig.axes[0]
     >>> ax.get_xlabel(), ax.get_ylabel()
-    ('Speed (rev/min)', 'Orbit radius about its mean / c')
+    ('Speed (rev/min)', 'Orbit radius (half its largest extent) / c')
     >>> sorted({ln.get_linestyle() for ln in ax.lines if ln.get_label().startswith("_branch")})
     ['-', '--']
     >>> [t.get_text() for t in ax.get_legend().get_texts()][:3]
@@ -432,3 +438,45 @@ def plot_deviation_growth(
         ax.set_title(title)
     return fig
 
+
+def plot_criticality(rc: RigidCriticality, checks: Mapping[float, str] | None = None,
+                     title: str | None = None) -> Figure:
+    """First Lyapunov coefficient ``l1`` of the rigid rotor on short bearings against its static eccentricity ratio.
+
+    ``l1 > 0`` (shaded) is a subcritical Hopf point (unstable cycles below the threshold: hysteresis), ``l1 < 0``
+    supercritical; each switch of :attr:`~rotorlib.hopf.RigidCriticality.switches` is marked with its value.
+    ``checks`` maps eccentricities to the criticality a second method found there (e.g. the direction of
+    :func:`rotorlib.continuation.self_excited_branch`), drawn as open circles on the curve.
+
+    Examples
+    --------
+    >>> from rotorlib.hopf import rigid_rotor_criticality
+    >>> fig = plot_criticality(rigid_rotor_criticality([0.1, 0.2, 0.4]))
+    >>> fig.axes[0].get_xlabel(), fig.axes[0].get_ylabel()
+    ('Static eccentricity ratio e/c at the threshold', 'First Lyapunov coefficient l1 (dimensionless)')
+    >>> plt.close(fig)
+    """
+    if not isinstance(rc, RigidCriticality):
+        raise InputError(f"plot_criticality: rc = {type(rc).__name__}: allowed: a RigidCriticality from "
+                         "rotorlib.hopf.rigid_rotor_criticality")
+    fig, ax = subplots(figsize=(7.0, 4.2))
+    order = np.argsort(rc.eccentricity)
+    e, l1 = rc.eccentricity[order], rc.l1[order]
+    ax.plot(e, l1, "-", color=MODE_COLOURS[0], marker=".", label="l1 (Kuznetsov's formula on the film's derivatives)")
+    ax.axhline(0.0, color="0.3", lw=0.8)
+    top = max(float(np.max(l1)), 0.0)
+    ax.axhspan(0.0, top * 1.1 + 1e-12, color="0.9", zorder=0, label="l1 > 0: subcritical")
+    for sw in rc.switches:
+        ax.axvline(sw, color="k", ls=(0, (1, 1.5)), lw=1)
+        ax.annotate(f"switch e/c = {sw:.3f}", (sw, 0.0), xytext=(6, 10), textcoords="offset points", fontsize=8)
+    if checks:
+        for k, (ec, crit) in enumerate(sorted(checks.items())):
+            y = float(np.interp(ec, e, l1))
+            ax.plot([ec], [y], "o", mfc="none", mec="k", ms=9,
+                    label="second method: direction of the shooting branch" if k == 0 else None)
+            ax.annotate(crit, (ec, y), xytext=(8, -12), textcoords="offset points", fontsize=8)
+    ax.set_xlabel("Static eccentricity ratio e/c at the threshold")
+    ax.set_ylabel("First Lyapunov coefficient l1 (dimensionless)")
+    ax.set_title(title or "Criticality of the Hopf point: rigid rotor on two short bearings")
+    ax.legend(fontsize=8, loc="lower left")
+    return fig

@@ -102,10 +102,11 @@ def test_multipliers_predict_perturbed_runs_at_20_speeds():
     stretches of both synchronous branches), 64 steps per revolution.
 
     * **Rate**: started on the orbit moved along the largest multiplier's eigenvector ``v`` (its real part; by
-      1e-4 c where it decays, 1e-5 c where it grows, see the comment below), the run's deviation stays in the plane of ``Re v``, ``Im v`` and its complex coordinate there, ``c``
-      with ``deviation = Re(c v)``, is multiplied by ``mu`` every period: ``|c_k| / |c_0| = |mu|^k``. Measured after
-      50 revolutions (fewer where ``|mu|^k`` would leave 1e-2 to 10), to 1e-3 relative (the orbit's error and the
-      film's nonlinearity over the deviation are each ~1e-4 of it).
+      1e-4 c where it decays, 1e-5 c where it grows, see the comment below), the run's deviation stays in the
+      plane of ``Re v``, ``Im v`` and its complex coordinate there, ``c`` with ``deviation = Re(c v)``, is
+      multiplied by ``mu`` every period: ``|c_k| / |c_0| = |mu|^k``. Measured after 50 revolutions (fewer where
+      ``|mu|^k`` would leave 1e-2 to 10), to 1e-3 relative (the orbit's error and the film's nonlinearity over the
+      deviation are each ~1e-4 of it).
     * **Fate**: started on the orbit moved by 1e-5 c at the journal (no special direction), after 300 revolutions
       the journal's deviation has grown where the orbit is unstable and decayed where it is stable, at the speeds
       whose multiplier is not within 1 % of the circle (nearer it, the slower components of the mix still

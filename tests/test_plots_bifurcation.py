@@ -220,3 +220,24 @@ def test_bad_input_is_refused_with_one_message(rig_branch):
         plot_periodic_orbits(rig_branch.orbits[0], film=3)
     with pytest.raises(InputError, match="plot_deviation_growth: curves"):
         plot_deviation_growth({})
+
+
+def test_criticality_figure_draws_l1_the_switch_and_the_checks():
+    """plot_criticality draws the l1 values given (not recomputed), one vertical line per switch at its value, the
+    subcritical side shaded, and the second method's points on the curve."""
+    from rotorlib.hopf import rigid_rotor_criticality
+    from rotorlib.plots_bifurcation import plot_criticality
+
+    rc = rigid_rotor_criticality([0.1, 0.2, 0.4])
+    fig = plot_criticality(rc, checks={0.1: "subcritical", 0.4: "supercritical"})
+    ax = fig.axes[0]
+    curve = ax.lines[0]
+    assert np.allclose(curve.get_ydata(), rc.l1[np.argsort(rc.eccentricity)])
+    vertical = [ln for ln in ax.lines if np.allclose(np.diff(ln.get_xdata()), 0) and len(ln.get_xdata()) == 2]
+    assert [float(ln.get_xdata()[0]) for ln in vertical] == pytest.approx(list(rc.switches))
+    assert len(ax.patches) == 1  # the shaded subcritical side
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert any("second method" in t for t in labels) and any("subcritical" in t for t in labels)
+    plt.close(fig)
+    with pytest.raises(InputError, match="RigidCriticality"):
+        plot_criticality([0.1])
