@@ -23,6 +23,7 @@ Contents
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Mapping, Sequence
 
 import matplotlib.pyplot as plt  # noqa: F401 - the doctests close their figures with it
@@ -443,10 +444,12 @@ def plot_criticality(rc: RigidCriticality, checks: Mapping[float, str] | None = 
                      title: str | None = None) -> Figure:
     """First Lyapunov coefficient ``l1`` of the rigid rotor on short bearings against its static eccentricity ratio.
 
-    ``l1 > 0`` (shaded) is a subcritical Hopf point (unstable cycles below the threshold: hysteresis), ``l1 < 0``
-    supercritical; each switch of :attr:`~rotorlib.hopf.RigidCriticality.switches` is marked with its value.
-    ``checks`` maps eccentricities to the criticality a second method found there (e.g. the direction of
-    :func:`rotorlib.continuation.self_excited_branch`), drawn as open circles on the curve.
+    ``l1 > 0`` is a subcritical Hopf point (unstable cycles below the threshold: hysteresis), ``l1 < 0``
+    supercritical; the eccentricities on the subcritical side are shaded and each switch of
+    :attr:`~rotorlib.hopf.RigidCriticality.switches` is marked with its value. ``checks`` maps eccentricities to
+    the criticality a second method found there (e.g. the direction of
+    :func:`rotorlib.continuation.self_excited_branch`): an open circle on the curve where it is the one ``l1``
+    gives, a cross where it is not.
 
     Examples
     --------
@@ -462,19 +465,27 @@ def plot_criticality(rc: RigidCriticality, checks: Mapping[float, str] | None = 
     fig, ax = subplots(figsize=(7.0, 4.2))
     order = np.argsort(rc.eccentricity)
     e, l1 = rc.eccentricity[order], rc.l1[order]
-    ax.plot(e, l1, "-", color=MODE_COLOURS[0], marker=".", label="l1 (Kuznetsov's formula on the film's derivatives)")
+    ax.plot(e, l1, "-", color=MODE_COLOURS[0], label="l1 (Kuznetsov's formula on the film's derivatives)")
     ax.axhline(0.0, color="0.3", lw=0.8)
-    top = max(float(np.max(l1)), 0.0)
-    ax.axhspan(0.0, top * 1.1 + 1e-12, color="0.9", zorder=0, label="l1 > 0: subcritical")
+    edges = [float(e[0]), *sorted(rc.switches), float(e[-1])]
+    label = "subcritical (l1 > 0)"
+    for lo, hi in itertools.pairwise(edges):
+        if np.interp(0.5 * (lo + hi), e, l1) > 0:
+            ax.axvspan(lo, hi, color="0.88", zorder=0, label=label)
+            label = None  # the legend names the first span only
     for sw in rc.switches:
         ax.axvline(sw, color="k", ls=(0, (1, 1.5)), lw=1)
         ax.annotate(f"switch e/c = {sw:.3f}", (sw, 0.0), xytext=(6, 10), textcoords="offset points", fontsize=8)
-    if checks:
-        for k, (ec, crit) in enumerate(sorted(checks.items())):
-            y = float(np.interp(ec, e, l1))
-            ax.plot([ec], [y], "o", mfc="none", mec="k", ms=9,
-                    label="second method: direction of the shooting branch" if k == 0 else None)
-            ax.annotate(crit, (ec, y), xytext=(8, -12), textcoords="offset points", fontsize=8)
+    agree = {"open": [], "cross": []}
+    for ec, crit in (checks or {}).items():
+        y = float(np.interp(ec, e, l1))
+        agree["open" if (crit == "subcritical") == (y > 0) else "cross"].append((ec, y))
+    if agree["open"]:
+        x, y = zip(*agree["open"], strict=True)
+        ax.plot(x, y, "o", mfc="none", mec="k", ms=9, label="shooting branch: the same criticality")
+    if agree["cross"]:
+        x, y = zip(*agree["cross"], strict=True)
+        ax.plot(x, y, "x", color="k", ms=9, label="shooting branch: the other criticality")
     ax.set_xlabel("Static eccentricity ratio e/c at the threshold")
     ax.set_ylabel("First Lyapunov coefficient l1 (dimensionless)")
     ax.set_title(title or "Criticality of the Hopf point: rigid rotor on two short bearings")

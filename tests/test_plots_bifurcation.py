@@ -224,12 +224,12 @@ def test_bad_input_is_refused_with_one_message(rig_branch):
 
 def test_criticality_figure_draws_l1_the_switch_and_the_checks():
     """plot_criticality draws the l1 values given (not recomputed), one vertical line per switch at its value, the
-    subcritical side shaded, and the second method's points on the curve."""
+    subcritical side shaded, and the second method's points on the curve (a cross where it disagrees)."""
     from rotorlib.hopf import rigid_rotor_criticality
     from rotorlib.plots_bifurcation import plot_criticality
 
     rc = rigid_rotor_criticality([0.1, 0.2, 0.4])
-    fig = plot_criticality(rc, checks={0.1: "subcritical", 0.4: "supercritical"})
+    fig = plot_criticality(rc, checks={0.1: "subcritical", 0.4: "supercritical", 0.2: "subcritical"})
     ax = fig.axes[0]
     curve = ax.lines[0]
     assert np.allclose(curve.get_ydata(), rc.l1[np.argsort(rc.eccentricity)])
@@ -237,7 +237,10 @@ def test_criticality_figure_draws_l1_the_switch_and_the_checks():
     assert [float(ln.get_xdata()[0]) for ln in vertical] == pytest.approx(list(rc.switches))
     assert len(ax.patches) == 1  # the shaded subcritical side
     labels = [t.get_text() for t in ax.get_legend().get_texts()]
-    assert any("second method" in t for t in labels) and any("subcritical" in t for t in labels)
+    assert "shooting branch: the same criticality" in labels and "shooting branch: the other criticality" in labels
+    assert "subcritical (l1 > 0)" in labels
+    cross = next(ln for ln in ax.lines if ln.get_marker() == "x")
+    assert list(cross.get_xdata()) == [0.2]
     plt.close(fig)
     with pytest.raises(InputError, match="RigidCriticality"):
         plot_criticality([0.1])
