@@ -104,9 +104,10 @@ class Branch:
         The parameter at each point.
     orbits : tuple of PeriodicOrbit
     events : tuple of Bifurcation
-    end : {"range", "wall", "convergence", "points"}
-        Why it ended: the range was covered, an orbit reached the bearing wall, a step would not converge at the
-        smallest step size, or ``max_points`` were taken.
+    end : {"range", "bounds", "wall", "convergence", "points"}
+        Why it ended: the range was covered; the branch turned away from its end and left the bounds (the range
+        widened by its own width on either side: after a fold, say); an orbit reached the bearing wall; a step
+        would not converge at the smallest step size; or ``max_points`` were taken.
     message : str
         What happened at the end, with the last converged point.
     hopf : dict or None
@@ -292,7 +293,8 @@ def continue_branch(
         The largest change of the parameter per step (default 100 rev/min; a fiftieth of the parameter's range);
         the step shrinks where the orbit changes fast (near a resonance, round a fold).
     max_points
-        At most this many points.
+        At most this many points. A branch that turns away from ``to`` ends where it leaves the range widened by
+        its own width on either side (:attr:`Branch.end` ``"bounds"``).
     on_stop : {"warn", "raise"}
         A branch that ends before ``to`` (the wall, no convergence) warns (:class:`BranchStoppedWarning`) and is
         returned, or raises :class:`ContinuationError` carrying it.
@@ -346,6 +348,10 @@ def continue_branch(
     ds = ds_max
     ds_min = ds_max * 1e-4
     end, message = "points", f"{max_points} points taken"
+    width = abs(to - lam0)  # the bounds: the range widened by its width on either side (speeds stay > 0)
+    lo_bound, hi_bound = min(lam0, to) - width, max(lam0, to) + width
+    if param is None:
+        lo_bound = max(lo_bound, 0.5 * min(lam0, to))
     while len(orbits) < max_points:
         ds = min(ds, ds_max / max(abs(t[-1]), 1e-12), 0.25)
         try:
@@ -373,6 +379,13 @@ def continue_branch(
             end, message = "wall", f"{where}: the branch reached the bearing wall after {values[-1]:.6g}: {stop.error}"
             break
         lam_new = float(x_new[-1])
+        if not lo_bound <= lam_new <= hi_bound:  # turned away from its end (after a fold) and left the bounds
+            _events(run, y, t, ds, orbits[-1], orb, lam_new, t_new, len(orbits) - 1, events)
+            orbits.append(orb)
+            values.append(lam_new)
+            end, message = "bounds", (f"the branch turned away from {to:.6g} {units} and left {lo_bound:.6g} to "
+                                      f"{hi_bound:.6g} {units} at {lam_new:.6g}")
+            break
         if (lam_new - to) * direction > 0:  # past the end: land on it
             try:
                 x_end, it_end, _ = _newton(lambda x: fam.equations(x, to), _interp(x0=y * w, x1=x_new, at=to),

@@ -164,6 +164,22 @@ def test_branch_to_the_wall_is_reported_and_kept():
     assert info.value.branch.end == "wall"
 
 
+def test_a_step_that_cannot_converge_and_a_branch_that_turns_away():
+    """The balanced Jeffcott's whip branch (32 steps per revolution) past its fold: towards 4,000 rev/min it turns up
+    at the fold and grows until, near 4,520 rev/min with the journal at e/c ~ 0.92, no step converges (the film's
+    steepness): ``end == "convergence"``, a warning naming the last point and its eccentricity, the points kept.
+    Towards 4,200 rev/min it leaves the bounds (4,200 - 4,442 widened by the range, 121 rev/min) on its way up:
+    ``end == "bounds"``, no warning."""
+    with pytest.warns(BranchStoppedWarning, match="no step from .* rev/min .largest eccentricity ratio there"):
+        b = self_excited_branch(JEFF, 4000.0, steps_per_rev=32, step=50.0)
+    assert b.end == "convergence" and b.stable[-1] and b.eccentricity()[-1] > 0.85
+    assert b.values[-1] > b.hopf["threshold_rpm"] and len(b.orbits) > 10
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        b = self_excited_branch(JEFF, 4200.0, steps_per_rev=32, step=50.0)
+    assert b.end == "bounds" and b.values[-1] > b.hopf["threshold_rpm"] + (b.hopf["threshold_rpm"] - 4200.0)
+
+
 def test_bad_input_one_line_each():
     start = periodic_orbit(LC1, 3000.0, steps_per_rev=32)
     with pytest.raises(InputError, match=r"parameter 'unbalance\[9\]\.me' is not one of"):
