@@ -5,9 +5,9 @@ continuation of the synchronous orbit (:func:`rotorlib.continuation.continue_bra
 description parameter named as in :mod:`rotorlib.parameters` (``phase_deg``, ``me``, ``journal[A].clearance``...).
 Each continuation is one Dask task with plain data in and out (the rotor as :meth:`Rotor.to_dict`, lists of
 numbers), on the atlas's schedulers (``None``/``"local"``, an address or a ``distributed.Client``,
-``"synchronous"``) and with its one-thread-per-task rule. Each line is cached on disk by the client (as
-:func:`rotorlib.cache.memoize` caches: keyed by every input and the code of this module and what it imports,
-written atomically), so a study asked again reads its lines and computes only the missing ones.
+``"synchronous"``), one thread per task (the shooting runs its period map on one thread). Each line is cached on
+disk by the client (as :func:`rotorlib.cache.memoize` caches: keyed by every input and the code of this module and
+what it imports, written atomically), so a study asked again reads its lines and computes only the missing ones.
 
 A line holds the branch's speeds, stability, orbit radius at the chosen film and its bifurcations; the study gives
 the first loss of stability against the parameter (:meth:`BranchAtlas.first_instability`): the whirl onset of the
@@ -47,26 +47,19 @@ KIND = "branch_atlas"  # the cache folder of its lines
 
 
 def _run_branch(spec: dict[str, Any]) -> dict[str, Any]:
-    """One continuation (plain data in, plain data out), on one numba thread."""
+    """One continuation (plain data in, plain data out); the shooting runs on one numba thread by itself."""
     import warnings
 
-    import numba
-
-    _numba_follows_environment()
+    _numba_follows_environment()  # before the shooting first asks for numba's thread pool
     t0 = time.perf_counter()
-    threads = numba.get_num_threads()
-    numba.set_num_threads(1)
-    try:
-        rotor = rotor_from_plain(spec["rotor"])
-        p = _parameter(rotor, spec["parameter"], "branch_atlas")
-        rotor = p.apply(rotor, spec["value"])
-        lo, hi = spec["speeds_rpm"]
-        start = periodic_orbit(rotor, lo, model=spec["model"], steps_per_rev=spec["steps_per_rev"])
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")  # the end is returned as data
-            b = continue_branch(start, hi, step=spec["step"], max_points=spec["max_points"])
-    finally:
-        numba.set_num_threads(threads)
+    rotor = rotor_from_plain(spec["rotor"])
+    p = _parameter(rotor, spec["parameter"], "branch_atlas")
+    rotor = p.apply(rotor, spec["value"])
+    lo, hi = spec["speeds_rpm"]
+    start = periodic_orbit(rotor, lo, model=spec["model"], steps_per_rev=spec["steps_per_rev"])
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the end is returned as data
+        b = continue_branch(start, hi, step=spec["step"], max_points=spec["max_points"])
     film = spec["film"]
     return {
         "value": spec["value"],

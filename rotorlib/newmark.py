@@ -233,19 +233,29 @@ class BatchResult:
         if st == STATUS_OK:
             return None
         j = int(self.fail_film[i]) if self.fail_film is not None else -1
-        film = f"film {self.film_names[j]}" if j >= 0 and len(self.film_names) > 1 else "the journal"
-        if st == STATUS_CONTACT:
-            return _contact_error(float(self.fail_value[i]), spd, float(self.fail_time_s[i]),
-                                  self.contact_eccentricity, self.film_clearances_m[j] if j >= 0 else None,
-                                  self.film_nodes[j] if j >= 0 else None,
-                                  self.film_names[j] if j >= 0 and len(self.film_names) > 1 else None)
-        if st == STATUS_NEWTON:
-            detail = (f"Newton iteration on {film} did not converge in {NEWTON_MAXITER} iterations at "
-                      f"eccentricity ratio {self.fail_value[i]:.4g} (the film is too steep there for this step: "
-                      "more steps per revolution may help)")
-        else:
-            detail = "the state became non-finite"
-        return DivergenceError(spd, self.fail_time_s[i], detail)
+        return step_failure(st, float(self.fail_value[i]), spd, float(self.fail_time_s[i]), j, self.film_names,
+                            self.film_nodes, self.film_clearances_m, self.contact_eccentricity)
+
+
+def step_failure(status: int, value: float, speed_rpm: float, time_s: float, film: int, names: tuple[str, ...],
+                 nodes: tuple[int, ...], clearances_m: tuple[float, ...],
+                 contact_eccentricity: float) -> ContactError | DivergenceError:
+    """The exception of a kernel run that stopped with ``status`` (not :data:`STATUS_OK`) at ``value`` (e/c), at
+    ``speed_rpm`` and ``time_s``, ``film`` the index of the film that failed (-1: none), the films' names, nodes
+    and clearances in the rotor's order."""
+    j = film
+    several = len(names) > 1
+    if status == STATUS_CONTACT:
+        return _contact_error(value, speed_rpm, time_s, contact_eccentricity, clearances_m[j] if j >= 0 else None,
+                              nodes[j] if j >= 0 else None, names[j] if j >= 0 and several else None)
+    if status == STATUS_NEWTON:
+        which = f"film {names[j]}" if j >= 0 and several else "the journal"
+        detail = (f"Newton iteration on {which} did not converge in {NEWTON_MAXITER} iterations at "
+                  f"eccentricity ratio {value:.4g} (the film is too steep there for this step: "
+                  "more steps per revolution may help)")
+    else:
+        detail = "the state became non-finite"
+    return DivergenceError(speed_rpm, time_s, detail)
 
 
 def _contact_error(e: float, speed_rpm: float, time_s: float, contact_eccentricity: float,
@@ -295,6 +305,37 @@ class StepOperators:
     Cp: np.ndarray
     K: np.ndarray
     sig: np.ndarray
+    speeds_rpm: np.ndarray
+
+    def start(self, u0: np.ndarray, v0: np.ndarray, contact_eccentricity: float) -> tuple[np.ndarray, np.ndarray]:
+        """The kernel's start at ``tau = 0`` from ``u0``, ``v0`` ``(n_speeds, n)`` (over ``c``, per tau): the state
+        ``[u, u', u'']`` with ``u''`` from the equation of motion, and each film's force over its sigma there.
+
+        Raises :class:`ContactError` (speed, film) where a journal starts at or past its wall (the film force is
+        not defined there).
+        """
+        films, fdofs, rho, c = self.films, self.fdofs, self.rho, self.c
+        n_s, n = u0.shape
+        m_f = len(films)
+        g_init = np.zeros((n_s, 2 * m_f))
+        f0 = self.forcing[:, :, 0] + self.forcing[:, :, 2]  # cos(0) = 1, sin(0) = 0
+        for j, jb in enumerate(films):
+            jx, jy = fdofs[j]
+            r = rho[j]
+            e0 = np.hypot(u0[:, jx], u0[:, jy]) * r
+            if np.any(e0 >= 1):  # the film force is not defined there (a start past the limit stops at step 1)
+                i = int(np.argmax(e0 >= 1))
+                raise ContactError(e0[i], self.speeds_rpm[i], 0.0, clearance_m=jb.clearance, node=jb.node,
+                                   limit=contact_eccentricity, bearing=jb.label if m_f > 1 else None)
+            fx, fy = film_model(jb.model).force(r * u0[:, jx], r * u0[:, jy], r * v0[:, jx], r * v0[:, jy])
+            g_init[:, 2 * j] = fx
+            g_init[:, 2 * j + 1] = fy
+            fb = np.zeros((n_s, n))
+            fb[:, jx] = self.sig[:, j] / c * fx
+            fb[:, jy] = self.sig[:, j] / c * fy
+            f0 = f0 + fb
+        acc0 = np.linalg.solve(self.Mp, f0[..., None] - (self.Cp @ v0[..., None]) - (self.K @ u0[..., None]))[..., 0]
+        return np.ascontiguousarray(np.concatenate([u0, v0, acc0], axis=1)), np.ascontiguousarray(g_init)
 
 
 def step_operators(model: LinearModel, speeds: np.ndarray, dtau: float,
@@ -350,7 +391,7 @@ def step_operators(model: LinearModel, speeds: np.ndarray, dtau: float,
     else:
         sig = np.zeros((n_s, 0))
     return StepOperators(np.ascontiguousarray(P), wc, ws, wg, np.ascontiguousarray(Q), coef, films, c, fdofs, rho,
-                         kinds, omega, forcing, Mp, Cp, K, sig)
+                         kinds, omega, forcing, Mp, Cp, K, sig, np.asarray(speeds, dtype=float))
 
 
 # what initial_offset allows (integrate, sweep, run-ups)
@@ -430,8 +471,7 @@ def integrate_batch(
     dtau = 2 * np.pi / steps_per_rev
     op = step_operators(model, speeds, dtau, scheme)
     coef = op.coef
-    films, m_f, c, fdofs, rho, kinds = op.films, len(op.films), op.c, op.fdofs, op.rho, op.kinds
-    omega, forcing, Mp, Cp, K, sig = op.omega, op.forcing, op.Mp, op.Cp, op.K, op.sig
+    films, m_f, c, fdofs, rho, kinds, omega = op.films, len(op.films), op.c, op.fdofs, op.rho, op.kinds, op.omega
     # initial state in tau units: u = q / c, u' = qdot / (c Omega); u'' from the equation of motion at tau = 0
     if initial is None:
         initial = np.zeros((n_s, 2, n))
@@ -440,25 +480,7 @@ def integrate_batch(
         raise InputError(f"initial has shape {initial.shape}: allowed: (n_speeds, 2, n_dof) = {(n_s, 2, n)}")
     u0 = initial[:, 0] / c
     v0 = initial[:, 1] / (c * omega[:, None])
-    g_init = np.zeros((n_s, 2 * m_f))
-    f0 = forcing[:, :, 0] + forcing[:, :, 2]  # cos(0) = 1, sin(0) = 0
-    for j, jb in enumerate(films):
-        jx, jy = fdofs[j]
-        r = rho[j]
-        e0 = np.hypot(u0[:, jx], u0[:, jy]) * r
-        if np.any(e0 >= 1):  # the film force is not defined there (a start past the limit stops at step 1)
-            i = int(np.argmax(e0 >= 1))
-            raise ContactError(e0[i], speeds[i], 0.0, clearance_m=jb.clearance, node=jb.node,
-                               limit=contact_eccentricity, bearing=jb.label if m_f > 1 else None)
-        fx, fy = film_model(jb.model).force(r * u0[:, jx], r * u0[:, jy], r * v0[:, jx], r * v0[:, jy])
-        g_init[:, 2 * j] = fx
-        g_init[:, 2 * j + 1] = fy
-        fb = np.zeros((n_s, n))
-        fb[:, jx] = sig[:, j] / c * fx
-        fb[:, jy] = sig[:, j] / c * fy
-        f0 = f0 + fb
-    acc0 = np.linalg.solve(Mp, f0[..., None] - (Cp @ v0[..., None]) - (K @ u0[..., None]))[..., 0]
-    state0 = np.ascontiguousarray(np.concatenate([u0, v0, acc0], axis=1))
+    state0, g_init = op.start(u0, v0, contact_eccentricity)
 
     shape = (n_s, n_rec, len(dofs))
     if out is None:
@@ -474,7 +496,7 @@ def integrate_batch(
     fail_value = np.full(n_s, np.nan)
     fail_film = np.full(n_s, -1, dtype=np.int64)
     newton_total = np.zeros(n_s, dtype=np.int64)
-    _kernel(op.P, op.wc, op.ws, op.wg, op.Q, state0, np.ascontiguousarray(g_init),
+    _kernel(op.P, op.wc, op.ws, op.wg, op.Q, state0, g_init,
             dtau, coef, n_skip + n_rec - 1, n_skip, rec_idx, fdofs, rho, kinds, float(contact_eccentricity),
             wall_limit(contact_eccentricity), out_u, out_v, status, fail_step, fail_value, fail_film, newton_total)
     tau = (n_skip + np.arange(n_rec)) * dtau

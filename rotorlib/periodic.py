@@ -34,13 +34,12 @@ import numba
 import numpy as np
 
 from . import checks
-from .bearings import film_model
 from .bearings.compiled import film_force_jac
 from .description import Rotor
-from .errors import ContactError, DivergenceError, InputError, RotorlibError
+from .errors import ContactError, InputError, RotorlibError
 from .filmstep import CONTACT_ECCENTRICITY, STATUS_OK, wall_limit
 from .model import LinearModel, build_model
-from .newmark import _contact_error, _kernel, step_operators
+from .newmark import _kernel, step_failure, step_operators
 from .statics import _film_model, static_equilibrium
 
 __all__ = ["ConvergenceError", "PeriodicOrbit", "periodic_orbit"]
@@ -163,25 +162,11 @@ class _Map:
     def run(self, z: np.ndarray, tangent: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
         """Integrate one period from ``z = [u, u']``: the trajectory ``U, V`` ``(N + 1, n)`` and the monodromy."""
         op, n = self.op, self.n
-        u0, v0 = z[:n], z[n:]
         films = op.films
-        g = np.zeros((1, 2 * len(films)))
-        f0 = op.forcing[0, :, 0] + op.forcing[0, :, 2]
-        for j, jb in enumerate(films):
-            jx, jy = op.fdofs[j]
-            r = op.rho[j]
-            x, y = r * u0[jx], r * u0[jy]
-            if not x * x + y * y < 1.0:
-                raise _Stop(ContactError(math.hypot(x, y), self.speed_rpm, 0.0, clearance_m=jb.clearance,
-                                         node=jb.node, limit=self.e_contact,
-                                         bearing=jb.label if len(films) > 1 else None))
-            fx, fy = film_model(jb.model).force(x, y, r * v0[jx], r * v0[jy])
-            g[0, 2 * j], g[0, 2 * j + 1] = fx, fy
-            f0 = f0.copy()
-            f0[jx] += op.sig[0, j] / op.c * fx
-            f0[jy] += op.sig[0, j] / op.c * fy
-        acc0 = np.linalg.solve(op.Mp[0], f0 - op.Cp[0] @ v0 - op.K[0] @ u0)
-        state0 = np.concatenate([u0, v0, acc0])[None]
+        try:
+            state0, g = op.start(z[None, :n], z[None, n:], self.e_contact)
+        except ContactError as err:
+            raise _Stop(err) from None
         N = self.steps
         rec = np.arange(n, dtype=np.int64)
         U = np.empty((1, N + 1, n))
@@ -202,17 +187,10 @@ class _Map:
         finally:
             numba.set_num_threads(threads)
         if status[0] != STATUS_OK:
-            t = fail_step[0] * self.period_tau / N / op.omega[0]
-            j = int(fail_film[0])
-            if status[0] == 1:
-                err: RotorlibError = _contact_error(
-                    float(fail_value[0]), self.speed_rpm, t, self.e_contact,
-                    films[j].clearance if j >= 0 else None, films[j].node if j >= 0 else None,
-                    films[j].label if j >= 0 and len(films) > 1 else None)
-            else:
-                err = DivergenceError(self.speed_rpm, t, "the Newmark step failed on the way round the orbit "
-                                      f"(status {int(status[0])})")
-            raise _Stop(err)
+            raise _Stop(step_failure(int(status[0]), float(fail_value[0]), self.speed_rpm,
+                                     fail_step[0] * self.period_tau / N / op.omega[0], int(fail_film[0]),
+                                     tuple(j.name for j in films), tuple(j.node for j in films),
+                                     tuple(j.clearance for j in films), self.e_contact))
         Phi = None
         if tangent:
             Phi = np.empty((2 * n, 2 * n))
