@@ -197,3 +197,30 @@ def test_bad_input_one_line_each():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         continue_branch(start, 3100.0, step=100.0)  # a branch that reaches its end warns nothing
+
+
+def test_a_compressor_on_two_films_with_three_discs():
+    """Any rotor: data/compressor.toml (three discs, two oil films DE and NDE, 44 DOFs), at 64 steps per revolution.
+
+    * the synchronous orbit at 3,000 rev/min is where 2,000 revolutions from the static equilibrium settle (its
+      |mu| is 0.993, so the transient is down to 0.993^2000 ~ 1e-6 of its start, ~0.04 c: 1e-6 c is left);
+    * its branch up to 10,000 rev/min loses stability below the linear threshold (7,837 rev/min, whirl ratio
+      0.507) by a period doubling, the half-speed whirl locked at exactly half the running speed, as the rig's;
+    * the balanced compressor's cycle leaves zero amplitude at that threshold (0.1 % asked; 2e-7 measured) and, as
+      its first Lyapunov coefficient says, subcritically.
+    """
+    comp = rl.load_rotor("data/compressor.toml")
+    orb = periodic_orbit(comp, 3000.0, steps_per_rev=64)
+    assert orb.film_names == ("DE", "NDE") and orb.stable
+    run = rl.integrate(comp, 3000.0, revolutions=1, discard=2000, steps_per_rev=64, dofs=("x2", "y2", "x5", "y5"))
+    ix = [orb.dofs.index(d) for d in run.dofs]
+    assert np.max(np.abs(run.q[0] - orb.q[0, ix])) / orb.clearance_m < 1e-6
+    th = rl.threshold_speed(comp)
+    b = continue_branch(orb, 10000.0, step=200.0)
+    first = b.events[0]
+    print(f"\ncompressor: first instability {first.kind} at {first.value:.1f} rev/min, threshold {th.speed_rpm:.1f}")
+    assert b.end == "range" and first.kind == "period-doubling" and 0.9 * th.speed_rpm < first.value < th.speed_rpm
+    balanced = comp.replace(unbalances=())
+    se = self_excited_branch(balanced, 6000.0, threshold=th, steps_per_rev=32, max_points=2)
+    assert se.hopf["intercept_rpm"] == pytest.approx(th.speed_rpm, rel=1e-3)
+    assert se.hopf["criticality"] == hopf_point(balanced, threshold=th).criticality
