@@ -323,29 +323,42 @@ def plot_whip_hysteresis(items: Mapping[str, tuple[Spectrogram, WhipSpeeds]], cl
     >>> fig.axes[0].get_yscale()
     'log'
     >>> plt.close(fig)
+
+    The legend names only what is drawn: a run-down that whips throughout has no run-up line and no onset or
+    offset marker.
+
+    >>> down = spectrogram(1e-5 * np.cos(2 * np.pi * 28 * t), 1000.0, SpeedProfile.ramp(6000, 3000, 150))
+    >>> fig = plot_whip_hysteresis({"down": (down, whip_speeds(down, 28.0, 1e-6))}, 3e-4)
+    >>> [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    ['down', 'run-down']
+    >>> plt.close(fig)
     """
     if ax is None:
         fig, ax = subplots(figsize=(8, 4.5))
     else:
         fig = ax.figure
+    drawn = set()  # the kinds of line and marker drawn: the legend names only those
     for i, (label, (sg, w)) in enumerate(items.items()):
         colour = MODE_COLOURS[i % len(MODE_COLOURS)]
         a = np.clip(w.sub_amplitude / clearance, 1e-6, None)
         for sense, ls in ((1, "-"), (-1, "--")):
             sel = sg.direction == sense
-            ax.plot(sg.speed_rpm[sel], a[sel], ls, color=colour, lw=1.0, label=label if sense == 1 else None)
+            if sel.any():
+                ax.plot(sg.speed_rpm[sel], a[sel], ls, color=colour, lw=1.0, label=label)
+                label = None
+                drawn.add(sense)
         for v, marker in ((w.onset_rpm, "^"), (w.offset_rpm, "v")):
             if v is not None:
                 ax.plot([v], [w.threshold / clearance], marker, color=colour, ms=8, mec="k", zorder=5)
+                drawn.add(marker)
         ax.axhline(w.threshold / clearance, color=colour, ls=":", lw=0.8)
     ax.set_yscale("log")
     ax.set_xlabel("Speed (rev/min)")
     ax.set_ylabel("Subsynchronous amplitude near fn1 / c")
-    handles = ax.get_legend_handles_labels()[0] + [
-        Line2D([], [], color="k", ls="-", label="run-up"),
-        Line2D([], [], color="k", ls="--", label="run-down"),
-        Line2D([], [], ls="", marker="^", color="k", label="onset (up)"),
-        Line2D([], [], ls="", marker="v", color="k", label="offset (down)"),
-    ]
+    keys = [(1, Line2D([], [], color="k", ls="-", label="run-up")),
+            (-1, Line2D([], [], color="k", ls="--", label="run-down")),
+            ("^", Line2D([], [], ls="", marker="^", color="k", label="onset (up)")),
+            ("v", Line2D([], [], ls="", marker="v", color="k", label="offset (down)"))]
+    handles = ax.get_legend_handles_labels()[0] + [h for k, h in keys if k in drawn]
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
     return fig
