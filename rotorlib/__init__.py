@@ -23,7 +23,7 @@ from .modal import CampbellResult, ModalResult, campbell, damped_critical_speeds
 from .model import LinearModel, build_model, rayleigh_coefficients
 from .newmark import integrate
 from .periodic import PeriodicOrbit, periodic_orbit
-from .regimes import format_regime_table
+from .regime_tables import format_regime_table
 from .stability import threshold_speed
 from .statics import static_equilibrium
 from .sweeps import Sweep, loading_condition, sweep

@@ -95,8 +95,9 @@ from .errors import InputError, RotorlibError
 from .landmarks import involving, landmarks
 from .newmark import CONTACT_ECCENTRICITY, NewmarkScheme
 from .parameters import apply, film_name, parameter
-from .regimes import CATEGORIES, DECAY_FRACTION, KINDS, Regime, RegimeRow
-from .signal import component_sort_key
+from .peaks import component_sort_key
+from .regime_tables import RegimeRow
+from .regimes import CATEGORIES, DECAY_FRACTION, KINDS, Regime
 from .sweeps import MIN_REVOLUTIONS, Sweep, named_at_rest, sweep
 
 __all__ = ["ENV_SCHEDULER", "RunReport", "Study", "category_names", "local_cluster", "onsets", "regime_table"]

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import InputError
-from .regimes import RegimeRow
+from .regime_tables import RegimeRow
 
 __all__ = ["Agreement", "agreement", "intervals"]
 

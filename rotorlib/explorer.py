@@ -57,8 +57,9 @@ from .parameters import (
     parameter,
     speed_range,
 )
+from .peaks import Components, find_peaks, name_peaks, named_components
 from .regimes import ModeLine, Regime, classify
-from .signal import Components, Spectrum, amplitude_spectrum, find_peaks, name_peaks, named_components
+from .signal import Spectrum, amplitude_spectrum
 from .sweeps import Sweep, mode_references, named_at_rest, reference_frequencies, sweep
 
 if TYPE_CHECKING:  # the numerics never import matplotlib

@@ -34,8 +34,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import InputError
-from .regimes import CATEGORIES, Regime, RegimeRow, is_category
-from .signal import component_coefficients, component_sort_key, mask_runs
+from .peaks import component_coefficients, component_sort_key
+from .regime_tables import RegimeRow
+from .regimes import CATEGORIES, Regime, is_category
+from .signal import mask_runs
 
 __all__ = ["Landmarks", "features_over", "involving", "landmarks", "response_peaks", "speed_ranges",
            "unstable_ranges"]

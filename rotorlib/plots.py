@@ -64,9 +64,11 @@ from . import paths
 from .errors import InputError
 from .modal import CampbellResult, ModalResult
 from .newmark import TimeResult
-from .regimes import CATEGORIES, Regime, RegimeRow, classify, is_category
+from .peaks import Components, named_components
+from .regime_tables import RegimeRow
+from .regimes import CATEGORIES, Regime, classify, is_category
 from .response import UnbalanceResponse
-from .signal import Cascade, Components, Spectrum, amplitude_spectrum, cascade, named_components, poincare_points
+from .signal import Cascade, Spectrum, amplitude_spectrum, cascade, poincare_points
 from .statics import StaticEquilibrium
 from .sweeps import Sweep
 

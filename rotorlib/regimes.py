@@ -1,14 +1,12 @@
-"""Motion regimes of a speed sweep: periodic, quasi-periodic or chaotic; whirl or whip; Table 5.
+"""Motion regimes of a speed sweep: periodic, quasi-periodic or chaotic; whirl or whip.
 
 :func:`classify` labels the response at one speed from its Poincaré points **and** its spectrum;
 :func:`whirl_or_whip` tells oil whirl (subsynchronous frequency tracking the speed) from oil whip
-(locked near the first natural frequency) over a sweep; :func:`regime_table` groups consecutive
-speeds of one category into rows like the paper's Table 5, :func:`format_regime_table` prints them
-and :func:`onset_speeds` lists where the category changes (the paper's turning points, e.g. 2,730
-and 4,720 rev/min).
+(locked near the first natural frequency) over a sweep. The rows of the paper's Table 5 and the turning points
+are :mod:`rotorlib.regime_tables`.
 
 Categories (:attr:`Regime.category`)
-    With the paper's references (fn1, fn2 at rest; ``fn1_ref``, ``fn2_ref`` of :func:`classify`):
+    With the paper's references (fn1, fn2 at rest; ``fn1_hz``, ``fn2_hz`` of :func:`classify`):
     ``"synchronous"``: period-1 motion (only harmonics of fr); ``"fn1"``: a component involving the
     first-mode whirl/whip frequency and none involving fn2; ``"fn2"``: the converse; ``"fn1+fn2"``:
     both; ``"other"``: motion that is not period-1 yet shows no component involving fn1 or fn2 (e.g.
@@ -19,33 +17,46 @@ Categories (:attr:`Regime.category`)
     them): ``"synchronous"``; the label of the mode each named line belongs to (``"mode 1 FW"``,
     ``"mode 1 FW+mode 2 FW"`` for two); ``"decaying"``: the strongest non-synchronous line dies away
     over the record (:data:`DECAY_FRACTION`; a transient, never a whirl); ``"other"`` as above.
+
+**Naming by modes** in :func:`classify` (``modes``: the rotor's modes at this speed, any number of them, e.g.
+:meth:`rotorlib.sweeps.ModeReferences.at`): the strongest non-synchronous line belongs to the
+nearest mode (ratio of frequencies closest to 1) of its own whirl sense (forward when ``x + i y``
+turns as ``exp(+i 2 pi f t)`` at it, from the Hann-windowed record; any mode if none has that
+sense), an unstable mode (positive real part) within :data:`UNSTABLE_BAND` first: the mode it grew
+out of; a second mode is the strongest other non-synchronous line that is no combination
+``a fr + k f_1`` (``|a| + |k| <= 5``) of the first and belongs to another mode. The two lines are
+the bases ``fn1`` (the lower mode) and ``fn2`` of the names (:func:`rotorlib.peaks.name_peaks`),
+and :attr:`Regime.mode_labels` says which modes they are.
+
+**Growth**: the rate of the strongest non-synchronous line over the record
+(:func:`rotorlib.growth.line_growth_rate`) is :attr:`Regime.growth_rate`; with naming by modes a
+line that keeps less than :data:`DECAY_FRACTION` of its amplitude from the first half of the
+record to the second makes the category ``"decaying"``.
 """
 
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
 from typing import NamedTuple
 
 import numpy as np
 
 from . import checks
 from .errors import InputError
-from .signal import (
+from .peaks import (
     Components,
     NamedPeak,
-    Spectrum,
-    amplitude_spectrum,
+    _explained,
+    _non_synchronous,
     broadband_fraction,
     component_coefficients,
-    component_sort_key,
     find_peaks,
-    mask_runs,
     name_peaks,
     named_components,
-    poincare_section,
 )
+from .signal import Spectrum, amplitude_spectrum, mask_runs, poincare_section
 
 __all__ = [
     "CATEGORIES",
@@ -53,15 +64,10 @@ __all__ = [
     "KINDS",
     "UNSTABLE_BAND",
     "ModeLine",
-    "Onset",
     "Regime",
-    "RegimeRow",
     "classify",
-    "format_regime_table",
     "is_category",
-    "onset_speeds",
     "poincare_period",
-    "regime_table",
     "whirl_or_whip",
 ]
 
@@ -127,7 +133,7 @@ class Regime:
         :attr:`features`): its frequency, amplitude and ``sub_hz / fr``; None when there is none.
     components : list of NamedPeak
         Every line found in the spectrum, strongest first (see
-        :func:`rotorlib.signal.named_components`).
+        :func:`rotorlib.peaks.named_components`).
     features : tuple of str
         Sorted names of the components that belong to the motion: all named ones, except that for
         period-n motion (n = 1 included) only lines at multiples of fr / n are kept, the others
@@ -270,8 +276,8 @@ def classify(
     y: np.ndarray | None,
     samples_per_rev: int,
     fr: float,
-    fn1_ref: float | None = None,
-    fn2_ref: float | None = None,
+    fn1_hz: float | None = None,
+    fn2_hz: float | None = None,
     *,
     offset: int = 0,
     n_max: int = 8,
@@ -295,7 +301,7 @@ def classify(
        amplitude, so it cannot hide in a period-1 verdict (unless it lies within ~fr / R of a
        multiple of fr / n, i.e. within a bin of a subharmonic).
     2. Otherwise the **spectrum** decides: quasi-periodic when it is discrete, chaotic when
-       broadband. The statistic is :func:`rotorlib.signal.broadband_fraction`, the part of the
+       broadband. The statistic is :func:`rotorlib.peaks.broadband_fraction`, the part of the
        energy (x and y together) lying outside the bins of sharp lines. Sums of sinusoids leave only
        window leakage (below 2e-5 for Hann, at any frequencies, with any number of combination
        tones); a transient residue decaying from 1 % of the orbit leaves ~1e-9. The chaotic test
@@ -305,23 +311,10 @@ def classify(
        points is not used for this split: a 1-D chaotic map puts them on a curve too, and a hundred
        points do not give a dimension.
 
-    Components are found and named by :func:`rotorlib.signal.named_components` on the larger of the
-    x and y amplitude spectra at each bin, with the paper's references ``fn1_ref``, ``fn2_ref``.
+    Components are found and named by :func:`rotorlib.peaks.named_components` on the larger of the
+    x and y amplitude spectra at each bin, with the paper's references ``fn1_hz``, ``fn2_hz``.
 
-    **Naming by modes** (``modes``: the rotor's modes at this speed, any number of them, e.g.
-    :meth:`rotorlib.sweeps.ModeReferences.at`): the strongest non-synchronous line belongs to the
-    nearest mode (ratio of frequencies closest to 1) of its own whirl sense (forward when ``x + i y``
-    turns as ``exp(+i 2 pi f t)`` at it, from the Hann-windowed record; any mode if none has that
-    sense), an unstable mode (positive real part) within :data:`UNSTABLE_BAND` first: the mode it grew
-    out of; a second mode is the strongest other non-synchronous line that is no combination
-    ``a fr + k f_1`` (``|a| + |k| <= 5``) of the first and belongs to another mode. The two lines are
-    the bases ``fn1`` (the lower mode) and ``fn2`` of the names (:func:`rotorlib.signal.name_peaks`),
-    and :attr:`Regime.mode_labels` says which modes they are.
-
-    **Growth**: the rate of the strongest non-synchronous line over the record
-    (:func:`rotorlib.growth.line_growth_rate`) is :attr:`Regime.growth_rate`; with naming by modes a
-    line that keeps less than :data:`DECAY_FRACTION` of its amplitude from the first half of the
-    record to the second makes the category ``"decaying"``.
+    **Naming by modes** and **growth**: the module docstring.
 
     Parameters
     ----------
@@ -332,10 +325,10 @@ def classify(
         N >= 4; the sampling frequency is ``N fr``.
     fr : float
         Rotating frequency (Hz).
-    fn1_ref, fn2_ref : float, optional
-        Reference natural frequencies (Hz) for :func:`rotorlib.signal.observed_modes` (the paper's).
+    fn1_hz, fn2_hz : float, optional
+        Reference natural frequencies (Hz) for :func:`rotorlib.peaks.observed_modes` (the paper's).
     modes : sequence of ModeLine, optional
-        The rotor's modes at this speed, instead of ``fn1_ref`` and ``fn2_ref``.
+        The rotor's modes at this speed, instead of ``fn1_hz`` and ``fn2_hz``.
     offset : int
         Sample of the revolution where the Poincaré section is taken.
     n_max, poincare_tol, broadband_max
@@ -366,133 +359,97 @@ def classify(
     ('mode 1 FW', ('mode 1 FW', None), 0.0)
     """
     where = "classify"
-    if (
-        isinstance(samples_per_rev, bool)
-        or not isinstance(samples_per_rev, int | np.integer)
-        or (samples_per_rev < 4)
-    ):
-        raise InputError(
-            f"{where}: samples_per_rev = {samples_per_rev!r}: allowed: an integer >= 4"
-        )
-    N = int(samples_per_rev)
+    sig, N, fr, n_max = _record(x, y, samples_per_rev, fr, n_max, where)
+    if not broadband_max > 0:
+        raise InputError(f"{where}: broadband_max = {broadband_max}: allowed: > 0")
+    modes = _mode_lines(modes, fn1_hz, fn2_hz, where)
+    period, spreads, size = _poincare(sig, N, offset, n_max, poincare_tol)
+    # 2. spectrum: lines from the larger of the channel spectra, energy statistic from both
+    spec = amplitude_spectrum(sig, N * fr, window)
+    bb = broadband_fraction(spec, noise_factor)
+    top = replace(spec, amplitude=spec.amplitude.max(axis=0))
+    naming = {"rel_threshold": rel_threshold, "noise_factor": noise_factor, "tol_bins": tol_bins,
+              "max_order": max_order}
+    if modes is None:
+        comp, labels = named_components(top, fr, fn1_hz, fn2_hz, **naming), None
+    else:
+        comp, labels = _mode_components(top, sig, N, fr, modes, **naming)
+    if period is not None:
+        kind = "period-1" if period == 1 else "period-n"
+    else:
+        kind = "quasi-periodic" if bb <= broadband_max else "chaotic"
+    features, best = _motion_lines(comp, period, fr)
+    rate, ratio = _line_growth(sig, N, fr, comp)
+    return Regime(
+        kind=kind, period=period, sub_hz=None if best is None else best.freq_hz,
+        sub_amplitude=None if best is None else best.amplitude, sub_ratio=None if best is None else best.freq_hz / fr,
+        components=comp.peaks, features=features, fr_hz=fr, fn1_hz=comp.fn1_hz, fn2_hz=comp.fn2_hz,
+        stats={"poincare_spread": tuple(float(s) for s in spreads), "broadband_fraction": bb, "orbit_size": size},
+        mode_labels=labels, growth_rate=rate, line_ratio=ratio)
+
+
+def _record(x: np.ndarray, y: np.ndarray | None, samples_per_rev: int, fr: float, n_max: int,
+            where: str) -> tuple[np.ndarray, int, float, int]:
+    """The checked record of :func:`classify`: ``(sig, N, fr, n_max)``, ``sig`` the channels as rows."""
+    N = checks.positive_int(samples_per_rev, where, "samples_per_rev", low=4)
     n_max = checks.positive_int(n_max, where, "n_max", low=1)
-    try:
-        fr = float(fr)
-    except (TypeError, ValueError):
-        raise InputError(f"{where}: fr = {fr!r}: allowed: a rotating frequency > 0 Hz") from None
-    if not (np.isfinite(fr) and fr > 0):
-        raise InputError(f"{where}: fr = {fr!r}: allowed: a rotating frequency > 0 Hz")
-    channels = [("x", x)] + ([] if y is None else [("y", y)])
+    fr = checks.finite(fr, where, "fr", low=0, low_open=True, allowed="a rotating frequency > 0 Hz")
     arrays = []
-    for name, v in channels:
+    for name, v in [("x", x)] + ([] if y is None else [("y", y)]):
         try:
             a = None if np.iscomplexobj(v) else np.asarray(v, dtype=float)
         except (TypeError, ValueError):
             a = None
         if a is None or a.ndim != 1:
-            raise InputError(
-                f"{where}: {name} must be a real 1-D array: allowed: samples of one speed"
-            )
+            raise InputError(f"{where}: {name} must be a real 1-D array: allowed: samples of one speed")
         if not np.all(np.isfinite(a)):
             i = int(np.argmax(~np.isfinite(a)))
             raise InputError(f"{where}: {name}[{i}] = {a[i]}: allowed: finite samples only")
         arrays.append(a)
     if len(arrays) == 2 and arrays[0].shape != arrays[1].shape:
-        raise InputError(
-            f"{where}: x has {arrays[0].size} samples but y has {arrays[1].size}: "
-            "allowed: equal lengths"
-        )
+        raise InputError(f"{where}: x has {arrays[0].size} samples but y has {arrays[1].size}: "
+                         "allowed: equal lengths")
     sig = np.stack(arrays)
     revs = sig.shape[1] // N
     if revs < 3 * n_max:
-        raise InputError(
-            f"{where}: {sig.shape[1]} samples = {revs} revolutions of {N} samples: "
-            f"allowed: at least 3 n_max = {3 * n_max} revolutions (three Poincaré revisits)"
-        )
-    if not broadband_max > 0:
-        raise InputError(f"{where}: broadband_max = {broadband_max}: allowed: > 0")
-    if modes is not None:
-        if fn1_ref is not None or fn2_ref is not None:
-            raise InputError(f"{where}: both modes and fn1_ref/fn2_ref given: allowed: one kind of reference")
-        modes = list(modes)
-        if not all(isinstance(m, ModeLine) and np.isfinite(m.freq_hz) and m.freq_hz > 0 for m in modes):
-            raise InputError(f"{where}: modes = {modes!r:.80}: allowed: ModeLine entries with frequencies > 0 Hz "
-                             "(rotorlib.sweeps.ModeReferences.at)")
+        raise InputError(f"{where}: {sig.shape[1]} samples = {revs} revolutions of {N} samples: "
+                         f"allowed: at least 3 n_max = {3 * n_max} revolutions (three Poincaré revisits)")
+    return sig, N, fr, n_max
 
-    # 1. Poincaré points
+
+def _mode_lines(modes: Sequence[ModeLine] | None, fn1_hz: float | None, fn2_hz: float | None,
+                where: str) -> list[ModeLine] | None:
+    """The modes of :func:`classify` as a list (None: the paper's references), refused beside ``fn1_hz``/``fn2_hz``."""
+    if modes is None:
+        return None
+    if fn1_hz is not None or fn2_hz is not None:
+        raise InputError(f"{where}: both modes and fn1_hz/fn2_hz given: allowed: one kind of reference")
+    modes = list(modes)
+    if not all(isinstance(m, ModeLine) and np.isfinite(m.freq_hz) and m.freq_hz > 0 for m in modes):
+        raise InputError(f"{where}: modes = {modes!r:.80}: allowed: ModeLine entries with frequencies > 0 Hz "
+                         "(rotorlib.sweeps.ModeReferences.at)")
+    return modes
+
+
+def _poincare(sig: np.ndarray, N: int, offset: int, n_max: int,
+              tol: float) -> tuple[int | None, np.ndarray, float]:
+    """Stage 1 of :func:`classify`: the period of the orbit's Poincaré points, their spreads and the orbit size."""
     points = np.stack([poincare_section(s, N, offset) for s in sig], axis=-1)
     size = float(np.ptp(sig, axis=1).max())
-    period, spreads = poincare_period(points, n_max, poincare_tol, scale=size)
+    period, spreads = poincare_period(points, n_max, tol, scale=size)
+    return period, spreads, size
 
-    # 2. spectrum: lines from the larger of the channel spectra, energy statistic from both
-    spec = amplitude_spectrum(sig, N * fr, window)
-    bb = broadband_fraction(spec, noise_factor)
-    top = Spectrum(
-        spec.freq_hz,
-        spec.amplitude.max(axis=0),
-        spec.resolution_hz,
-        spec.window,
-        spec.enbw_hz,
-        spec.fs_hz,
-        spec.n_samples,
-    )
-    labels = None
-    if modes is None:
-        comp = named_components(
-            top,
-            fr,
-            fn1_ref,
-            fn2_ref,
-            rel_threshold=rel_threshold,
-            noise_factor=noise_factor,
-            tol_bins=tol_bins,
-            max_order=max_order,
-        )
-    else:
-        comp, labels = _mode_components(top, sig, N, fr, modes, rel_threshold, noise_factor, tol_bins, max_order)
 
-    if period is not None:
-        kind = "period-1" if period == 1 else "period-n"
-    else:
-        kind = "quasi-periodic" if bb <= broadband_max else "chaotic"
+def _motion_lines(comp: Components, period: int | None, fr: float) -> tuple[tuple[str, ...], NamedPeak | None]:
+    """The names of the lines that belong to the motion (for period-n motion, those at multiples of fr / n) and the
+    strongest non-synchronous one below fr among them (None: none)."""
     kept = list(comp.peaks)
     if period is not None:
         base = fr / period
         kept = [p for p in kept if abs(p.freq_hz - round(p.freq_hz / base) * base) <= comp.tol_hz]
     features = tuple(sorted({p.name for p in kept if p.name is not None}))
-    sub = [
-        p
-        for p in kept
-        if p.freq_hz < fr - comp.tol_hz
-        and abs(p.freq_hz - round(p.freq_hz / fr) * fr) > comp.tol_hz
-    ]
-    best = max(sub, key=lambda p: p.amplitude) if sub else None
-    rate, ratio = _line_growth(sig, N, fr, comp)
-    return Regime(
-        kind=kind,
-        period=period,
-        sub_hz=None if best is None else best.freq_hz,
-        sub_amplitude=None if best is None else best.amplitude,
-        sub_ratio=None if best is None else best.freq_hz / fr,
-        components=comp.peaks,
-        features=features,
-        fr_hz=fr,
-        fn1_hz=comp.fn1_hz,
-        fn2_hz=comp.fn2_hz,
-        stats={
-            "poincare_spread": tuple(float(s) for s in spreads),
-            "broadband_fraction": bb,
-            "orbit_size": size,
-        },
-        mode_labels=labels,
-        growth_rate=rate,
-        line_ratio=ratio,
-    )
-
-
-def _non_synchronous(peaks: list, fr: float, tol: float) -> list:
-    """The lines farther than ``tol`` from 0 and from every multiple of fr."""
-    return [p for p in peaks if p.freq_hz > tol and abs(p.freq_hz - round(p.freq_hz / fr) * fr) > tol]
+    sub = [p for p in _non_synchronous(kept, fr, comp.tol_hz) if p.freq_hz < fr - comp.tol_hz]
+    return features, max(sub, key=lambda p: p.amplitude) if sub else None
 
 
 def _line_growth(sig: np.ndarray, N: int, fr: float, comp: Components) -> tuple[float | None, float | None]:
@@ -523,7 +480,7 @@ def _whirl_sense(sig: np.ndarray, N: int, fr: float, f: float) -> str | None:
 def _mode_components(top: Spectrum, sig: np.ndarray, N: int, fr: float, modes: list[ModeLine],
                      rel_threshold: float, noise_factor: float, tol_bins: float,
                      max_order: int) -> tuple[Components, tuple[str | None, str | None] | None]:
-    """Lines of one spectrum named by the rotor's modes at this speed (rule in :func:`classify`)."""
+    """Lines of one spectrum named by the rotor's modes at this speed (rule: module docstring)."""
     peaks = find_peaks(top, rel_threshold, noise_factor)
     res = top.resolution_hz
     tol = tol_bins * res
@@ -539,10 +496,6 @@ def _mode_components(top: Spectrum, sig: np.ndarray, N: int, fr: float, modes: l
         pool = near_unstable or same
         return min(pool, key=lambda m: abs(np.log(p.freq_hz / m.freq_hz))) if pool else None
 
-    def explained(f: float, f0: float) -> bool:
-        return any(abs(f - (a * fr + k * f0)) <= tol for k in range(-5, 6) if k
-                   for a in range(-(5 - abs(k)), 6 - abs(k)))
-
     lines = sorted(_non_synchronous(peaks, fr, tol), key=lambda p: -p.amplitude)
     bases: list[tuple[ModeLine, float]] = []
     if lines and modes:
@@ -551,7 +504,7 @@ def _mode_components(top: Spectrum, sig: np.ndarray, N: int, fr: float, modes: l
         bases.append((m1, first.freq_hz))
         for p in lines[1:]:
             m2 = mode_of(p)
-            if m2 is not None and m2.label != m1.label and not explained(p.freq_hz, first.freq_hz):
+            if m2 is not None and m2.label != m1.label and not _explained(p.freq_hz, first.freq_hz, fr, tol, 5):
                 bases.append((m2, p.freq_hz))
                 break
     bases.sort(key=lambda b: b[0].freq_hz)
@@ -563,33 +516,10 @@ def _mode_components(top: Spectrum, sig: np.ndarray, N: int, fr: float, modes: l
 
 
 # -------------------------------------------------------------------------------------- whirl/whip
-def _speeds(speeds_rpm: Sequence[float] | np.ndarray, where: str) -> np.ndarray:
-    try:
-        s = np.asarray(speeds_rpm, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError(
-            f"{where}: speeds_rpm is not an array of numbers: allowed: speeds > 0"
-        ) from None
-    if s.ndim != 1 or s.size == 0:
-        raise InputError(
-            f"{where}: speeds_rpm has shape {s.shape}: allowed: a non-empty 1-D sequence"
-        )
-    if not np.all(np.isfinite(s)) or np.any(s <= 0):
-        i = int(np.argmax(~np.isfinite(s) | (s <= 0)))
-        raise InputError(f"{where}: speeds_rpm[{i}] = {s[i]}: allowed: finite speeds > 0 rev/min")
-    if s.size > 1 and np.any(np.diff(s) <= 0):
-        i = int(np.argmax(np.diff(s) <= 0))
-        raise InputError(
-            f"{where}: speeds_rpm[{i + 1}] = {s[i + 1]} <= speeds_rpm[{i}] = {s[i]}: "
-            "allowed: strictly increasing speeds (a sweep)"
-        )
-    return s
-
-
 def whirl_or_whip(
     speeds_rpm: Sequence[float] | np.ndarray,
     sub_hz: Sequence[float | None] | np.ndarray,
-    fn1_ref: float,
+    fn1_hz: float,
     *,
     lock_tol: float = 0.15,
     whirl_band: tuple[float, float] = (0.38, 0.55),
@@ -599,7 +529,7 @@ def whirl_or_whip(
     """Label each unstable speed of a sweep ``"whirl"`` or ``"whip"`` (None: stable or neither).
 
     Whirl: the subsynchronous frequency tracks the speed, ``sub ~ (0.42..0.5) fr``. Whip: it locks
-    near the first natural frequency, ``sub ~ fn1_ref`` while fr grows. Speeds with ``sub_hz`` None
+    near the first natural frequency, ``sub ~ fn1_hz`` while fr grows. Speeds with ``sub_hz`` None
     or NaN are stable; the others form runs of consecutive speeds.
 
     **Run rule** (a speed with at least one unstable neighbour in its run): the local elasticity
@@ -607,12 +537,12 @@ def whirl_or_whip(
     It is measured on each side of the speed, as the least-squares slope ``d sub / d fr`` over the
     speed and up to ``halfwidth`` run neighbours before it (after it), divided by ``sub / fr``:
     one-sided fits keep the jump at a whirl-to-whip transition out of the fit on the side where it
-    is not. ``"whip"`` if ``e <= elasticity_max`` on either side and ``|sub - fn1_ref| <= lock_tol
-    fn1_ref``; ``"whirl"`` if ``e > elasticity_max`` on every side measured and ``whirl_band[0] <=
+    is not. ``"whip"`` if ``e <= elasticity_max`` on either side and ``|sub - fn1_hz| <= lock_tol
+    fn1_hz``; ``"whirl"`` if ``e > elasticity_max`` on every side measured and ``whirl_band[0] <=
     sub / fr <= whirl_band[1]``; otherwise the per-speed rule decides.
 
-    **Per-speed rule** (isolated speed, or undecided): ``"whip"`` if ``|sub - fn1_ref| <= lock_tol
-    fn1_ref`` (a whirl that reaches fn1 becomes whip, so closeness to fn1 wins), else ``"whirl"`` if
+    **Per-speed rule** (isolated speed, or undecided): ``"whip"`` if ``|sub - fn1_hz| <= lock_tol
+    fn1_hz`` (a whirl that reaches fn1 becomes whip, so closeness to fn1 wins), else ``"whirl"`` if
     ``sub / fr`` lies in ``whirl_band``, else None.
 
     Parameters
@@ -621,7 +551,7 @@ def whirl_or_whip(
         Strictly increasing speeds (rev/min).
     sub_hz : array_like
         Subsynchronous frequency at each speed (:attr:`Regime.sub_hz`), None or NaN where stable.
-    fn1_ref : float
+    fn1_hz : float
         First natural frequency (Hz).
     lock_tol, whirl_band, elasticity_max, halfwidth
         As above.
@@ -634,11 +564,11 @@ def whirl_or_whip(
     --------
     >>> rpm = np.arange(2700.0, 3400.0, 100.0)
     >>> sub = [0.46 * s / 60 for s in rpm[:4]] + [None, 28.1, 28.2]
-    >>> whirl_or_whip(rpm, sub, fn1_ref=28.6)
+    >>> whirl_or_whip(rpm, sub, fn1_hz=28.6)
     ['whirl', 'whirl', 'whirl', 'whirl', None, 'whip', 'whip']
     """
     where = "whirl_or_whip"
-    s = _speeds(speeds_rpm, where)
+    s = checks.speeds(speeds_rpm, where, increasing=True)
     raw = list(sub_hz)
     if len(raw) != s.size:
         raise InputError(
@@ -653,15 +583,14 @@ def whirl_or_whip(
         raise InputError(
             f"{where}: sub_hz[{i}] = {raw[i]}: allowed: a frequency > 0 Hz, or None/NaN"
         )
-    if not (np.isfinite(fn1_ref) and fn1_ref > 0):
-        raise InputError(f"{where}: fn1_ref = {fn1_ref!r}: allowed: a frequency > 0 Hz")
+    fn1_hz = checks.finite(fn1_hz, where, "fn1_hz", low=0, low_open=True, allowed="a frequency > 0 Hz")
     halfwidth = checks.positive_int(halfwidth, where, "halfwidth", low=1)
     fr = s / 60.0
     unstable = np.isfinite(sub)
     labels: list[str | None] = [None] * s.size
 
     def per_speed(i: int) -> str | None:
-        if abs(sub[i] - fn1_ref) <= lock_tol * fn1_ref:
+        if abs(sub[i] - fn1_hz) <= lock_tol * fn1_hz:
             return "whip"
         return "whirl" if whirl_band[0] <= sub[i] / fr[i] <= whirl_band[1] else None
 
@@ -673,7 +602,7 @@ def whirl_or_whip(
                 for lo, hi in sides
                 if hi > lo
             ]
-            near = abs(sub[k] - fn1_ref) <= lock_tol * fn1_ref
+            near = abs(sub[k] - fn1_hz) <= lock_tol * fn1_hz
             label = None
             if elasticity and near and min(elasticity) <= elasticity_max:
                 label = "whip"
@@ -685,191 +614,3 @@ def whirl_or_whip(
                 label = "whirl"
             labels[k] = label if label is not None else per_speed(k)
     return labels
-
-
-# ------------------------------------------------------------------------------------------- table
-class RegimeRow(NamedTuple):
-    """One row of a regime table (the paper's Table 5).
-
-    Attributes
-    ----------
-    speed_from, speed_to : float
-        First and last **computed** speeds of the range (rev/min); the true boundary lies within a
-        grid step.
-    category : str
-        See :attr:`Regime.category`.
-    kinds : tuple of str
-        Motion kinds met in the range, in the order of :data:`KINDS`.
-    features : tuple of str
-        Union of the regimes' features, ordered as in the paper
-        (:func:`rotorlib.signal.component_sort_key`).
-    n_speeds : int
-        Number of computed speeds in the range.
-    step_rpm : float or None
-        Grid step of the sweep (median spacing), the uncertainty of every boundary; None for one
-        speed.
-    growth_range : tuple of float or None
-        For a ``"decaying"`` row, the lowest and highest growth rate (1/s) of its lines
-        (:attr:`Regime.growth_rate`); None for the other rows.
-    """
-
-    speed_from: float
-    speed_to: float
-    category: str
-    kinds: tuple[str, ...]
-    features: tuple[str, ...]
-    n_speeds: int
-    step_rpm: float | None
-    growth_range: tuple[float, float] | None = None
-
-
-class Onset(NamedTuple):
-    """A change of category between two consecutive computed speeds (a turning point)."""
-
-    speed_rpm: float
-    previous_rpm: float
-    before: str
-    after: str
-
-
-def _checked(
-    speeds_rpm: Sequence[float] | np.ndarray, regimes: Sequence[Regime], where: str
-) -> tuple[np.ndarray, list[Regime]]:
-    s = _speeds(speeds_rpm, where)
-    regimes = list(regimes)
-    if len(regimes) != s.size:
-        raise InputError(
-            f"{where}: {len(regimes)} regimes for {s.size} speeds: allowed: one per speed"
-        )
-    for i, r in enumerate(regimes):
-        if not isinstance(r, Regime):
-            raise InputError(
-                f"{where}: regimes[{i}] is a {type(r).__name__}: allowed: Regime (classify)"
-            )
-    return s, regimes
-
-
-def regime_table(
-    speeds_rpm: Sequence[float] | np.ndarray, regimes: Sequence[Regime]
-) -> list[RegimeRow]:
-    """Group consecutive speeds of the same category into rows, as in the paper's Table 5.
-
-    A row runs from the first to the last computed speed of its category (not midway to the next
-    speed); the grid step, carried in :attr:`RegimeRow.step_rpm`, bounds where the change really
-    happens.
-
-    Examples
-    --------
-    >>> def reg(kind, feats):
-    ...     return Regime(kind, 1 if kind == "period-1" else None, None, None, None, [], feats)
-    >>> sync, whip = reg("period-1", ("2fr", "fr")), reg("quasi-periodic", ("fn1", "fr", "fr-fn1"))
-    >>> for row in regime_table([2600, 2700, 2800, 2900], [sync, sync, whip, whip]):
-    ...     print(row.speed_from, row.speed_to, row.category, row.features)
-    2600.0 2700.0 synchronous ('fr', '2fr')
-    2800.0 2900.0 fn1 ('fr', 'fn1', 'fr-fn1')
-    """
-    s, regs = _checked(speeds_rpm, regimes, "regime_table")
-    step = float(np.median(np.diff(s))) if s.size > 1 else None
-    rows: list[RegimeRow] = []
-    start = 0
-    cats = [r.category for r in regs]
-    for i in range(1, s.size + 1):
-        if i == s.size or cats[i] != cats[start]:
-            group = regs[start:i]
-            kinds = tuple(k for k in KINDS if any(r.kind == k for r in group))
-            feats = tuple(sorted({f for r in group for f in r.features}, key=component_sort_key))
-            rates = [r.growth_rate for r in group if r.growth_rate is not None]
-            growth = (min(rates), max(rates)) if cats[start] == "decaying" and rates else None
-            rows.append(
-                RegimeRow(
-                    float(s[start]), float(s[i - 1]), cats[start], kinds, feats, i - start, step,
-                    growth,
-                )
-            )
-            start = i
-    return rows
-
-
-def onset_speeds(
-    speeds_rpm: Sequence[float] | np.ndarray, regimes: Sequence[Regime]
-) -> list[Onset]:
-    """Speeds where the category changes: the first computed speed of each new category.
-
-    Examples
-    --------
-    >>> def reg(kind, feats):
-    ...     return Regime(kind, None, None, None, None, [], feats)
-    >>> sync, whip = reg("period-1", ("fr",)), reg("quasi-periodic", ("fn1", "fr"))
-    >>> onset_speeds([2700, 2730, 3250, 3260], [sync, whip, whip, sync])
-    [Onset(speed_rpm=2730.0, previous_rpm=2700.0, before='synchronous', after='fn1'),
-     Onset(speed_rpm=3260.0, previous_rpm=3250.0, before='fn1', after='synchronous')]
-    """
-    s, regs = _checked(speeds_rpm, regimes, "onset_speeds")
-    cats = [r.category for r in regs]
-    return [
-        Onset(float(s[i]), float(s[i - 1]), cats[i - 1], cats[i])
-        for i in range(1, s.size)
-        if cats[i] != cats[i - 1]
-    ]
-
-
-def format_regime_table(rows: Sequence[RegimeRow]) -> str:
-    """Aligned plain-text table of :func:`regime_table` rows, speeds rounded to integer rev/min.
-
-    Features are listed as in the paper (``fr, fn1, 2fr, fr-fn1``), followed for a ``"decaying"``
-    row by its lines' growth rates; the last line states the boundary convention and the grid step.
-
-    Examples
-    --------
-    >>> whip = ("fr", "fn1", "2fr", "fr-fn1")
-    >>> rows = [RegimeRow(600.0, 2720.0, "synchronous", ("period-1",), ("fr", "2fr"), 213, 10.0),
-    ...         RegimeRow(2730.0, 3250.0, "fn1", ("quasi-periodic",), whip, 53, 10.0)]
-    >>> print(format_regime_table(rows))
-    speed (rev/min)  category     kinds           frequency features
-     600 - 2720      synchronous  period-1        fr, 2fr
-    2730 - 3250      fn1          quasi-periodic  fr, fn1, 2fr, fr-fn1
-    ranges run from the first to the last computed speed; grid step 10 rev/min
-    >>> dying = RegimeRow(3300.0, 3400.0, "decaying", ("quasi-periodic",), ("fr", "fn1"), 2, 100.0, (-1.2, -0.9))
-    >>> print(format_regime_table([dying]).splitlines()[1])
-    3300 - 3400      decaying  quasi-periodic  fr, fn1; decaying at -1.2 to -0.9 1/s
-    """
-    if isinstance(rows, RegimeRow | str | Mapping) or not isinstance(rows, Iterable):
-        raise InputError(f"format_regime_table: rows = {rows!r:.60}: allowed: a list of RegimeRow "
-                         "(Sweep.regime_table)")
-    rows = list(rows)
-    for i, r in enumerate(rows):
-        if not isinstance(r, RegimeRow):
-            raise InputError(
-                f"format_regime_table: rows[{i}] is a {type(r).__name__}: allowed: RegimeRow"
-            )
-    lo = [str(round(r.speed_from)) for r in rows]
-    hi = [str(round(r.speed_to)) for r in rows]
-    w_lo = max([0] + [len(v) for v in lo])
-    w_hi = max([0] + [len(v) for v in hi])
-    def feats(r: RegimeRow) -> str:
-        text = ", ".join(r.features)
-        if r.growth_range is not None:
-            low, high = r.growth_range
-            text += f"; decaying at {low:.2g} 1/s" if low == high else f"; decaying at {low:.2g} to {high:.2g} 1/s"
-        return text
-
-    cells = [
-        (f"{a:>{w_lo}} - {b:>{w_hi}}", r.category, ", ".join(r.kinds), feats(r))
-        for a, b, r in zip(lo, hi, rows, strict=True)
-    ]
-    head = ("speed (rev/min)", "category", "kinds", "frequency features")
-    widths = [max([len(head[k])] + [len(c[k]) for c in cells]) for k in range(3)]
-
-    def line(c: tuple[str, str, str, str]) -> str:
-        return "  ".join([c[k].ljust(widths[k]) for k in range(3)] + [c[3]]).rstrip()
-
-    out = [line(head)] + [line(c) for c in cells]
-    steps = {r.step_rpm for r in rows if r.step_rpm is not None}
-    if steps:
-        step = steps.pop()
-        out.append(
-            f"ranges run from the first to the last computed speed; grid step {step:g} rev/min"
-        )
-    else:
-        out.append("ranges run from the first to the last computed speed")
-    return "\n".join(out)

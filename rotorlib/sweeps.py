@@ -45,7 +45,8 @@ from .description import Rotor
 from .errors import InputError
 from .model import build_model
 from .newmark import CONTACT_ECCENTRICITY, OFFSET, NewmarkScheme, _check_common, _initial_states, integrate_batch
-from .regimes import ModeLine, Regime, RegimeRow, classify, regime_table
+from .regime_tables import RegimeRow, regime_table
+from .regimes import ModeLine, Regime, classify
 from .signal import Cascade, cascade, peak_to_peak
 
 __all__ = ["LOADING_CONDITIONS", "MIN_REVOLUTIONS", "REFERENCES", "ModeReferences", "Sweep", "loading_condition",
@@ -318,8 +319,8 @@ class Sweep:
         class). For a stored sweep the result is memoized on disk unless ``cache=False``.
         """
         self._check_node(node, "Sweep.regimes")
-        checks.keywords(kwargs, classify, "Sweep.regimes", taken=("x", "y", "samples_per_rev", "fr", "fn1_ref",
-                                                                  "fn2_ref", "modes"))
+        checks.keywords(kwargs, classify, "Sweep.regimes", taken=("x", "y", "samples_per_rev", "fr", "fn1_hz",
+                                                                  "fn2_hz", "modes"))
         kwargs.setdefault("n_max", min(8, self.revolutions // 3))
         fn1, fn2 = self.fn_ref_hz
         refs = self._references(references)

@@ -29,7 +29,8 @@ from rotorlib import load_rotor
 from rotorlib.errors import InputError
 from rotorlib.landmarks import involving, landmarks
 from rotorlib.plots import example_sweep
-from rotorlib.regimes import DECAY_FRACTION, ModeLine, classify, format_regime_table
+from rotorlib.regime_tables import format_regime_table
+from rotorlib.regimes import DECAY_FRACTION, ModeLine, classify
 from rotorlib.stability import linear_stability
 from rotorlib.sweeps import ModeReferences, Sweep, loading_condition, mode_references, sweep
 
@@ -283,7 +284,7 @@ def test_bad_references_are_refused_in_one_line():
                                               "of this sweep's speeds"),
         (lambda: sw.regimes(), "records no rotor model"),  # the synthetic record names no model to linearise
         (lambda: classify(sw.q[0, :, 0], sw.q[0, :, 1], N, 50.0, 28.6, modes=[ModeLine("mode 1 FW", 25.0, "FW")]),
-         "both modes and fn1_ref/fn2_ref given"),
+         "both modes and fn1_hz/fn2_hz given"),
         (lambda: classify(sw.q[0, :, 0], None, N, 50.0, modes=[("mode 1 FW", 25.0)]), "allowed: ModeLine entries"),
     ]
     for call, text in cases:

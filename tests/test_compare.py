@@ -6,7 +6,7 @@ import pytest
 
 from rotorlib.compare import agreement, intervals
 from rotorlib.errors import InputError
-from rotorlib.regimes import RegimeRow
+from rotorlib.regime_tables import RegimeRow
 
 
 def row(a, b, cat):

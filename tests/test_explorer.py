@@ -32,8 +32,9 @@ from rotorlib.explorer import (
     compute_state,
     explorer_figure,
 )
+from rotorlib.peaks import named_components
 from rotorlib.regimes import classify
-from rotorlib.signal import amplitude_spectrum, named_components
+from rotorlib.signal import amplitude_spectrum
 from rotorlib.sweeps import loading_condition, mode_references, reference_frequencies, sweep
 
 RUN = {"revolutions": 30, "discard": 20, "steps_per_rev": 64}

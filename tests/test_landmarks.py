@@ -17,7 +17,8 @@ import pytest
 from rotorlib.errors import InputError
 from rotorlib.landmarks import features_over, involving, landmarks, response_peaks, speed_ranges, unstable_ranges
 from rotorlib.plots import example_sweep
-from rotorlib.regimes import Regime, RegimeRow
+from rotorlib.regime_tables import RegimeRow
+from rotorlib.regimes import Regime
 
 
 def reg(*features, fn1=None):

@@ -27,9 +27,10 @@ from rotorlib import plots as P
 from rotorlib.errors import InputError
 from rotorlib.newmark import integrate
 from rotorlib.paperdata import table5
-from rotorlib.regimes import RegimeRow
+from rotorlib.peaks import named_components
+from rotorlib.regime_tables import RegimeRow
 from rotorlib.response import unbalance_response
-from rotorlib.signal import Cascade, amplitude_spectrum, named_components
+from rotorlib.signal import Cascade, amplitude_spectrum
 from rotorlib.statics import equilibrium_locus
 from rotorlib.sweeps import sweep
 
@@ -532,6 +533,7 @@ _BUILD = """
 import sys
 from rotorlib import plots as P
 from rotorlib.paperdata import table5
+from rotorlib.peaks import named_components
 s = P.example_sweep(failed_rpm=(3000,))
 for name, fig in [("map", P.plot_cascade_map(s, annotate_speeds=[5000])), ("wf", P.plot_cascade_waterfall(s)),
                   ("pp", P.plot_amplitude_frequency(s)), ("orbits", P.plot_orbits_and_poincare(s, [2000, 5000])),

@@ -12,17 +12,8 @@ from scipy.integrate import solve_ivp
 from scipy.interpolate import CubicSpline
 
 from rotorlib.errors import InputError
-from rotorlib.regimes import (
-    Onset,
-    Regime,
-    RegimeRow,
-    classify,
-    format_regime_table,
-    onset_speeds,
-    poincare_period,
-    regime_table,
-    whirl_or_whip,
-)
+from rotorlib.regime_tables import Onset, RegimeRow, format_regime_table, onset_speeds, regime_table
+from rotorlib.regimes import Regime, classify, poincare_period, whirl_or_whip
 
 N = 128
 FR = 50.0  # Hz, 3000 rev/min
@@ -126,12 +117,12 @@ def test_transient_residue_is_not_taken_for_motion():
     # ~5e-4 < 2e-3, so period-1, and its line (if named at all) is left out of the features.
     th = angle(100)
     x = np.cos(th) + 1e-3 * np.exp(-th / (2 * np.pi * 20)) * np.cos(0.55 * th)
-    r = classify(x, np.sin(th), N, FR, fn1_ref=28.6)
+    r = classify(x, np.sin(th), N, FR, fn1_hz=28.6)
     assert r.kind == "period-1" and r.features == ("fr",) and r.sub_hz is None
     assert r.category == "synchronous"
     # ... while the same component kept at 10 % is motion: quasi-periodic with fn1
     x = np.cos(th) + 0.1 * np.cos(0.55 * th)
-    r = classify(x, np.sin(th), N, FR, fn1_ref=28.6)
+    r = classify(x, np.sin(th), N, FR, fn1_hz=28.6)
     assert r.kind == "quasi-periodic" and r.features == ("fn1", "fr") and r.category == "fn1"
     assert r.sub_ratio == pytest.approx(0.55, abs=1e-6)
 
@@ -153,7 +144,7 @@ def test_whip_regime_components_and_sub_frequency():
         + tone(0.04, fr - 2 * fn1)
     )
     y = tone(1, fr, -np.pi / 2) + tone(2, fn1, 1 - np.pi / 2) + tone(0.03, fr + fn1)
-    r = classify(x, y, N, fr, fn1_ref=28.6)
+    r = classify(x, y, N, fr, fn1_hz=28.6)
     assert r.kind == "quasi-periodic"
     assert r.features == tuple(sorted(["fr", "fn1", "fr-fn1", "2fn1", "fr-2fn1", "fr+fn1"]))
     assert abs(r.sub_hz - fn1) < 1e-4 * fr / revs
@@ -187,10 +178,10 @@ def test_classify_input_errors(call, match):
 
 
 def test_unnamed_subharmonic_is_still_the_sub_frequency():
-    # Period-4 at fr = 100 Hz: fr / 4 = 25 Hz lies outside the fn1 band of fn1_ref = 60 Hz (30..90
+    # Period-4 at fr = 100 Hz: fr / 4 = 25 Hz lies outside the fn1 band of fn1_hz = 60 Hz (30..90
     # Hz), so it has no name and no mode feature (category "other"), but it is the sub frequency.
     th = angle(100)
-    r = classify(np.cos(th) + 0.3 * np.cos(th / 4), np.sin(th), N, 100.0, fn1_ref=60.0)
+    r = classify(np.cos(th) + 0.3 * np.cos(th / 4), np.sin(th), N, 100.0, fn1_hz=60.0)
     assert (r.kind, r.period) == ("period-n", 4)
     assert r.features == ("fr",) and r.category == "other"
     assert r.sub_hz == pytest.approx(25.0, abs=1e-6) and r.sub_ratio == pytest.approx(
@@ -353,7 +344,7 @@ def test_classified_sweep_end_to_end():
             sub = 0.46 * fr if s < 3000 else 27.4
             x = x + 0.5 * np.cos(sub / fr * th)
             y = y + 0.5 * np.sin(sub / fr * th)
-        regimes.append(classify(x, y, N, fr, fn1_ref=28.6))
+        regimes.append(classify(x, y, N, fr, fn1_hz=28.6))
     rows = regime_table(speeds, regimes)
     assert [(r.speed_from, r.speed_to, r.category) for r in rows] == [
         (2600.0, 2750.0, "synchronous"),

@@ -13,13 +13,9 @@ import numpy as np
 import pytest
 
 from rotorlib.errors import InputError
-from rotorlib.signal import (
-    WINDOWS,
+from rotorlib.peaks import (
     Peak,
-    Spectrum,
-    amplitude_spectrum,
     broadband_fraction,
-    cascade,
     component_coefficients,
     component_name,
     component_sort_key,
@@ -27,6 +23,12 @@ from rotorlib.signal import (
     name_peaks,
     named_components,
     observed_modes,
+)
+from rotorlib.signal import (
+    WINDOWS,
+    Spectrum,
+    amplitude_spectrum,
+    cascade,
     peak_to_peak,
     poincare_points,
     poincare_section,
@@ -279,7 +281,7 @@ def test_pure_noise_gives_no_peak():
         s = amplitude_spectrum(x, N * 50.0)
         assert find_peaks(s) == []
         assert find_peaks(s, rel_threshold=0.0) == []
-        assert named_components(s, 50.0, fn1_ref=28.6, fn2_ref=105.0).peaks == []
+        assert named_components(s, 50.0, fn1_hz=28.6, fn2_hz=105.0).peaks == []
         assert len(find_peaks(s, rel_threshold=0.0, noise_factor=3.0)) > 0
 
 
@@ -300,12 +302,12 @@ def synthetic_whip(fr: float, fn1: float, fn2: float | None = None, revs: int = 
     return x
 
 
-@pytest.mark.parametrize("fn1_ref", [None, 28.6])
-def test_naming_fr_2fr_fn1_and_fr_minus_fn1(fn1_ref):
+@pytest.mark.parametrize("fn1_hz", [None, 28.6])
+def test_naming_fr_2fr_fn1_and_fr_minus_fn1(fn1_hz):
     # fr = 60 Hz, fn1 = 27.3 Hz (off-bin), resolution 0.6 Hz. Observed fn1 to 1e-4 bin (isolated-
     # line refinement, the neighbours being > 5 bins away), names exact.
     fr, fn1 = 60.0, 27.3
-    c = named_components(amplitude_spectrum(synthetic_whip(fr, fn1), N * fr), fr, fn1_ref=fn1_ref)
+    c = named_components(amplitude_spectrum(synthetic_whip(fr, fn1), N * fr), fr, fn1_hz=fn1_hz)
     assert sorted(c.names) == sorted(["fr", "2fr", "fn1", "fr-fn1"])
     assert c.names == ["fr", "fn1", "2fr", "fr-fn1"]  # strongest first
     assert abs(c.fn1_hz - fn1) < 1e-4 * fr / R
@@ -319,11 +321,11 @@ def test_naming_with_a_second_mode():
     # (nearest other line fr + fn1 = 87.3 Hz, 27 bins away).
     fr, fn1, fn2 = 60.0, 27.3, 103.7
     s = amplitude_spectrum(synthetic_whip(fr, fn1, fn2), N * fr)
-    c = named_components(s, fr, fn1_ref=28.6, fn2_ref=105.0)
+    c = named_components(s, fr, fn1_hz=28.6, fn2_hz=105.0)
     assert set(c.names) == {"fr", "2fr", "fn1", "fr-fn1", "fn2", "fn1+fn2", "fn2-fn1"}
     assert abs(c.fn2_hz - fn2) < 1e-3 * fr / R
-    # without fn2_ref the second mode is not detected, and its lines cannot all be named
-    c1 = named_components(s, fr, fn1_ref=28.6)
+    # without fn2_hz the second mode is not detected, and its lines cannot all be named
+    c1 = named_components(s, fr, fn1_hz=28.6)
     assert c1.fn2_hz is None and "fn2" not in c1.names
 
 

@@ -510,7 +510,7 @@ def _quick_sweep(fx: Fixtures, **kw: Any) -> Any:
 
 def argument_probes() -> Iterator[Probe]:
     from rotorlib import runup, stability
-    from rotorlib.regimes import RegimeRow
+    from rotorlib.regime_tables import RegimeRow
     from rotorlib.response import unbalance_response
 
     # build_model
