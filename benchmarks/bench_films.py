@@ -36,7 +36,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 import _common
 
 import rotorlib as rl
-from rotorlib import stability
+from rotorlib import film_coefficients
 from rotorlib.bearings.compiled import film_force_jac
 from rotorlib.description import LinearBearing
 from rotorlib.newmark import _initial_states, integrate_batch
@@ -54,7 +54,7 @@ def variants(elements: int | None) -> tuple[rl.LinearModel, rl.LinearModel]:
         two = two.replace(sections=tuple(dataclasses.replace(sec, density=7800.0, elements=elements)
                                          for sec in two.sections))
     m = rl.build_model(two, kind, "oil")
-    K, C, _ = stability.journal_matrices(m, MID_SPEED_RPM)
+    K, C, _ = film_coefficients.journal_matrices(m, MID_SPEED_RPM)
     d = list(m.film_dofs()[1])
     kb, cb = K[np.ix_(d, d)], C[np.ix_(d, d)]
     b = LinearBearing(node=two.journals[1].node, kxx=kb[0, 0], kxy=kb[0, 1], kyx=kb[1, 0], kyy=kb[1, 1],

@@ -18,21 +18,15 @@ A balanced rotor at speed Omega, state ``X = (q, dq/dt)`` in SI units (m, rad; m
 (:meth:`~rotorlib.model.LinearModel.film_dofs`), ``f_j`` its model's force over sigma
 (:func:`rotorlib.bearings.film_model`), ``K``, ``C`` the model's at that speed (linear bearings tabulated against
 speed included: ``K_at``, ``C_at``). This is the field :mod:`rotorlib.newmark` integrates (there in ``tau = Omega t``
-and over the clearance) and :func:`rotorlib.stability.journal_matrices` linearises (``K_j = -(sigma_j / c_j)
+and over the clearance) and :func:`rotorlib.film_coefficients.journal_matrices` linearises (``K_j = -(sigma_j / c_j)
 df/d(x, y)``, ``C_j = -(sigma_j / (c_j Omega)) df/d(x', y')``): :class:`BalancedField` builds it,
 :meth:`BalancedField.jacobian` has the eigenvalues of :func:`rotorlib.stability.eigenvalues` (tested).
 
 The first Lyapunov coefficient
 ------------------------------
-For ``xi' = A xi + B(xi, xi)/2 + C(xi, xi, xi)/6 + ...`` with ``A q = i omega q``, ``A^T p = -i omega p``,
-``<p, q> = 1`` and ``<q, q> = 1`` (``<u, v> = conj(u) . v``), the restriction to the centre manifold,
-``xi = z q + conj(z q) + ...``, has the normal form ``z' = (alpha + i omega) z + c1 |z|^2 z + ...`` with
-
-``c1 = <p, C(q, q, conj q) + B(conj q, h20) + 2 B(q, h11)> / 2``, ``h11 = -A^-1 B(q, conj q)``,
-``h20 = (2 i omega - A)^-1 B(q, q)``,
-
-and ``l1 = Re(c1) / omega`` (Kuznetsov, Sect. 5.4): ``l1 < 0`` supercritical, ``l1 > 0`` subcritical
-(:func:`first_lyapunov`, generic, tested on closed forms). A limit cycle ``|z| = r`` exists where
+The field's normal form ``z' = (alpha + i omega) z + c1 |z|^2 z + ...`` at the critical pair, with
+``l1 = Re(c1) / omega`` (``l1 < 0`` supercritical, ``l1 > 0`` subcritical), is computed by Kuznetsov's invariant
+formula (Sect. 5.4; :func:`rotorlib.normal_form.first_lyapunov`, generic). A limit cycle ``|z| = r`` exists where
 ``alpha + Re(c1) r^2 = 0``, i.e. near the Hopf speed ``speed - speed_H ~= -omega l1 r^2 / (d alpha / d speed)``;
 it whirls at ``omega + (d omega / d speed)(speed - speed_H) + Im(c1) r^2``. (With ``l1 = Re(c1) / omega`` the
 cycle condition reads ``alpha = -omega l1 r^2``; ``alpha = -l1 r^2`` holds for ``Re(c1)`` in place of ``l1``.)
@@ -96,11 +90,10 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.linalg as sla
 from scipy.optimize import brentq
 
 from . import checks
@@ -108,23 +101,29 @@ from .bearings import film_model
 from .bearings.short import _ocvirk_load, sigma_of
 from .description import JournalBearing, Rotor
 from .errors import InputError
+from .film_coefficients import RPM
 from .model import LinearModel
-from .stability import Threshold, rigid_rotor_model, rigid_rotor_threshold, threshold_speed
+from .normal_form import NormalForm, first_lyapunov
+from .stability import (
+    Threshold,
+    _eccentricities,
+    rigid_rotor_model,
+    rigid_rotor_threshold,
+    rigid_speed_bar,
+    threshold_speed,
+)
 from .statics import _film_model, static_equilibrium
 
 __all__ = [
     "BalancedField",
     "HopfPoint",
-    "NormalForm",
     "RigidCriticality",
     "balanced_field",
-    "first_lyapunov",
     "hopf_point",
     "rigid_hopf",
     "rigid_rotor_criticality",
 ]
 
-RPM = math.pi / 30  # rad/s per rev/min
 #: default finite-difference step of the film's second and third derivatives, relative to min(e, 1 - e)
 FD_STEP = 1e-3
 #: relative step (of the speed) of the centred differences of the eigenvalue against speed
@@ -132,104 +131,7 @@ SPEED_STEP = 1e-4
 
 
 # ---------------------------------------------------------------------------------------------------------------
-# 1. The generic first Lyapunov coefficient
-# ---------------------------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class NormalForm:
-    """The Hopf normal form of ``xi' = A xi + B(xi, xi)/2 + C(xi, xi, xi)/6`` at a pair ``+-i omega``.
-
-    Attributes
-    ----------
-    eigenvalue : complex
-        The critical eigenvalue of ``A`` (imaginary part > 0; real part ~0 at a Hopf point).
-    omega : float
-        Its imaginary part (per unit of time of the system).
-    q, p : ndarray
-        Right and left eigenvectors, ``A q = lambda q``, ``A^T p = conj(lambda) p``, ``<p, q> = 1``, ``<q, q> = 1``
-        (``<u, v> = conj(u) . v``); ``q`` has its largest entry real and positive.
-    c1 : complex
-        Cubic coefficient of ``z' = lambda z + c1 |z|^2 z`` (per unit of time).
-    l1 : float
-        First Lyapunov coefficient ``Re(c1) / omega``.
-    h11, h20 : ndarray
-        Second-order terms of the centre manifold, ``xi = z q + conj(z q) + h11 |z|^2 + (h20 z^2 + c.c.)/2 + ...``.
-    """
-
-    eigenvalue: complex
-    omega: float
-    q: np.ndarray
-    p: np.ndarray
-    c1: complex
-    l1: float
-    h11: np.ndarray
-    h20: np.ndarray
-
-
-def first_lyapunov(A: np.ndarray, B: Callable, C: Callable, eigenvalue: complex | None = None) -> NormalForm:
-    """First Lyapunov coefficient of a Hopf point by Kuznetsov's invariant formula (module docstring).
-
-    Parameters
-    ----------
-    A
-        ``(n, n)`` real Jacobian at the equilibrium.
-    B, C
-        ``B(u, v)`` and ``C(u, v, w)``: the second and third derivatives of the field at the equilibrium as
-        symmetric multilinear maps, accepting complex vectors.
-    eigenvalue
-        The critical eigenvalue (the one of ``A`` nearest to it is taken); None: of the eigenvalues with positive
-        imaginary part, the one with the largest real part.
-
-    Returns
-    -------
-    NormalForm
-
-    Examples
-    --------
-    ``x' = -w y + s (x^2 + y^2) x``, ``y' = w x + s (x^2 + y^2) y``: with ``<q, q> = 1`` the complex coordinate is
-    ``x + i y = sqrt(2) z``, so ``c1 = 2 s`` and ``l1 = 2 s / w``:
-
-    >>> w, s = 2.0, -0.3
-    >>> A = np.array([[0.0, -w], [w, 0.0]])
-    >>> B = lambda u, v: np.zeros(2, dtype=complex)
-    >>> C = lambda u, v, x: 2 * s * ((u @ v) * x + (u @ x) * v + (v @ x) * u)
-    >>> nf = first_lyapunov(A, B, C)
-    >>> round(nf.l1, 12), round(2 * s / w, 12)
-    (-0.3, -0.3)
-    """
-    A = np.asarray(A, dtype=float)
-    if A.ndim != 2 or A.shape[0] != A.shape[1] or not np.all(np.isfinite(A)):
-        raise InputError(f"first_lyapunov: A of shape {A.shape}: allowed: a finite square real matrix")
-    n = A.shape[0]
-    lam, vl, vr = sla.eig(A, left=True, right=True)
-    if eigenvalue is None:
-        upper = np.flatnonzero(lam.imag > 0)
-        if upper.size == 0:
-            raise InputError("first_lyapunov: A has no complex eigenvalue: allowed: a Jacobian with a pair +-i omega")
-        i = int(upper[np.argmax(lam[upper].real)])
-    else:
-        i = int(np.argmin(np.abs(lam - eigenvalue)))
-        if not lam[i].imag > 0:
-            raise InputError(f"first_lyapunov: eigenvalue = {eigenvalue!r}: the nearest eigenvalue of A, {lam[i]}, "
-                             "is real: allowed: a pair +-i omega")
-    lam_c = complex(lam[i])
-    omega = lam_c.imag
-    q = vr[:, i].astype(complex)
-    q = q / np.linalg.norm(q)
-    k = int(np.argmax(np.abs(q)))
-    q = q * (abs(q[k]) / q[k])  # a phase that makes the largest entry real: q is then reproducible
-    p = vl[:, i].astype(complex)  # p^H A = lambda p^H, i.e. A^T p = conj(lambda) p
-    p = p / np.conj(np.vdot(p, q))  # <p, q> = p^H q = 1
-    qb = np.conj(q)
-    h11 = -np.linalg.solve(A, B(q, qb))
-    h20 = np.linalg.solve(2j * omega * np.eye(n) - A, B(q, q))
-    c1 = 0.5 * np.vdot(p, C(q, q, qb) + B(qb, h20) + 2 * B(q, h11))
-    return NormalForm(lam_c, float(omega), q, p, complex(c1), float(c1.real / omega), h11, h20)
-
-
-# ---------------------------------------------------------------------------------------------------------------
-# 2. The balanced rotor's vector field
+# 1. The balanced rotor's vector field
 # ---------------------------------------------------------------------------------------------------------------
 
 
@@ -400,11 +302,11 @@ def balanced_field(rotor: Rotor | LinearModel, speed_rpm: float, model: str = "l
 
     Parameters
     ----------
-    rotor
-        A description with oil films (built as ``model`` with them) or a model built with ``journal="oil"``.
+    rotor, model
+        A description with oil films, built as ``model`` (``"lmm"`` or ``"fem"``) with them, or a model built with
+        ``journal="oil"``.
     speed_rpm
         Speed (rev/min, > 0).
-    model : {"lmm", "fem"}
     step
         Finite-difference step of the film's second and third derivatives, relative to ``min(e, 1 - e)``.
 
@@ -437,7 +339,7 @@ def balanced_field(rotor: Rotor | LinearModel, speed_rpm: float, model: str = "l
 
 
 # ---------------------------------------------------------------------------------------------------------------
-# 3. The Hopf point of a rotor
+# 2. The Hopf point of a rotor
 # ---------------------------------------------------------------------------------------------------------------
 
 
@@ -721,7 +623,7 @@ def _check_threshold(m: LinearModel, th: Threshold) -> None:
 
 
 # ---------------------------------------------------------------------------------------------------------------
-# 4. The rigid rotor on two short bearings
+# 3. The rigid rotor on two short bearings
 # ---------------------------------------------------------------------------------------------------------------
 
 
@@ -811,18 +713,14 @@ def rigid_rotor_criticality(eccentricities: Sequence[float] | np.ndarray, step: 
     >>> rc.criticality
     ['subcritical', 'supercritical']
     """
-    e = checks.real_array(eccentricities, "rigid_rotor_criticality", "eccentricities")
-    if e.ndim != 1 or e.size == 0:
-        raise InputError(f"rigid_rotor_criticality: eccentricities of shape {e.shape}: allowed: a 1-D sequence of "
-                         "eccentricity ratios in (0, 0.756)")
+    e = _eccentricities(eccentricities, "rigid_rotor_criticality", "(0, 0.756)")
     hs = [rigid_hopf(float(v), step=step) for v in e]
     h = [x[0] for x in hs]
-    c = hs[0][1].films[0].clearance
-    g = 9.81
-    sb = np.array([x.speed_rpm * RPM * math.sqrt(c / g) for x in h])
+    journal = hs[0][1].films[0]
+    sb = rigid_speed_bar(journal, [x.speed_rpm for x in h])
     ratio = np.array([x.whirl_hz / (x.speed_rpm / 60) for x in h])
     l1 = np.array([x.l1 for x in h])
-    k2b = np.array([x.k2 for x in h]) * RPM * math.sqrt(c / g)
+    k2b = rigid_speed_bar(journal, [x.k2 for x in h])  # rev/min per (a/c)^2, made dimensionless as a speed
     change = np.array([x.l1_step_change for x in h])
     order = np.argsort(e)
     switches = []

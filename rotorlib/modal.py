@@ -25,7 +25,7 @@ on the speed. ``journal`` says how the films enter the linear matrices (:func:`m
 :func:`damped_critical_speeds`, :func:`rotorlib.response.unbalance_response`):
 
 * ``"linearised"``: every film linearised at the static equilibrium of each speed
-  (:func:`rotorlib.stability.journal_matrices`; needs a speed > 0);
+  (:func:`rotorlib.film_coefficients.journal_matrices`; needs a speed > 0);
 * ``"spring"``: each film's linear stand-in (its ``spring`` table), as the paper does for its natural frequencies
   at rest (28.6 and 105 Hz for the rig);
 * ``"oil"``: the films left out (they act only as nonlinear forces in that model): warned with
@@ -117,7 +117,7 @@ def _resolve(rotor_or_model: Rotor | LinearModel, model: str, journal: str | Non
 
 def speed_matrices(m: LinearModel, how: str, speed_rpm: float, where: str = "modal") -> tuple[np.ndarray, np.ndarray]:
     """Stiffness and damping ``(K, C)`` of a model at a speed, the films entering as ``how`` says
-    (``"linearised"``: :func:`rotorlib.stability.journal_matrices`; otherwise the tabulated bearings only)."""
+    (``"linearised"``: :func:`rotorlib.film_coefficients.journal_matrices`; otherwise the tabulated bearings only)."""
     if how != "linearised":
         return m.K_at(speed_rpm), m.C_at(speed_rpm)
     if speed_rpm <= 0:
@@ -125,7 +125,7 @@ def speed_matrices(m: LinearModel, how: str, speed_rpm: float, where: str = "mod
         raise InputError(f"{where}: speed {speed_rpm:g} rev/min with the oil films linearised ({names}): allowed: "
                          "speeds > 0 (at rest a plain bearing carries no load); journal='spring' takes the films' "
                          "stand-ins at rest")
-    from .stability import journal_matrices  # stability builds on this module
+    from .film_coefficients import journal_matrices  # a later layer: it builds on statics
 
     Kb, Cb, _ = journal_matrices(m, speed_rpm)
     return m.K + Kb, m.C + Cb

@@ -24,9 +24,10 @@ from matplotlib.colors import LogNorm
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
+from .film_coefficients import BearingCoefficients
 from .plots import MODE_COLOURS, subplots
 from .runup import Spectrogram, WhipSpeeds
-from .stability import BearingCoefficients, RigidChart, StabilityMap, Threshold
+from .stability import RigidChart, StabilityMap, Threshold
 
 __all__ = [
     "plot_bearing_coefficients",
@@ -47,15 +48,15 @@ def plot_bearing_coefficients(bc: BearingCoefficients, closed_form: bool = True,
     Parameters
     ----------
     bc
-        From :func:`rotorlib.stability.bearing_coefficients`.
+        From :func:`rotorlib.film_coefficients.bearing_coefficients`.
     closed_form
-        Mark the closed-form short-bearing values (:meth:`~rotorlib.stability.BearingCoefficients.closed_form`)
+        Mark the closed-form short-bearing values (:meth:`~rotorlib.film_coefficients.BearingCoefficients.closed_form`)
         on the top panels, at every ``every``-th speed.
 
     Examples
     --------
     >>> from rotorlib import load_rotor
-    >>> from rotorlib.stability import bearing_coefficients
+    >>> from rotorlib.film_coefficients import bearing_coefficients
     >>> fig = plot_bearing_coefficients(bearing_coefficients(load_rotor("data/rig.toml"), [1000, 4000, 16000]))
     >>> len(fig.axes), fig.axes[2].get_xlabel()
     (4, 'Speed (rev/min)')

@@ -14,15 +14,14 @@ import pytest
 import rotorlib as rl
 from rotorlib.bearings.short import _ocvirk_load, ocvirk_equilibrium, sigma_of
 from rotorlib.errors import ContactError, InputError
+from rotorlib.film_coefficients import bearing_coefficients, short_bearing_coefficients
 from rotorlib.modal import damped_critical_speeds, modal
 from rotorlib.response import unbalance_response
 from rotorlib.stability import (
-    bearing_coefficients,
     eigenvalues,
     linear_stability,
     lund_threshold,
     rigid_rotor_threshold,
-    short_bearing_coefficients,
     stability_map,
     threshold_speed,
 )

@@ -18,14 +18,9 @@ import pytest
 
 from rotorlib import build_model, load_rotor
 from rotorlib.errors import InputError
-from rotorlib.hopf import (
-    balanced_field,
-    first_lyapunov,
-    hopf_point,
-    rigid_hopf,
-    rigid_rotor_criticality,
-)
+from rotorlib.hopf import balanced_field, hopf_point, rigid_hopf, rigid_rotor_criticality
 from rotorlib.newmark import integrate
+from rotorlib.normal_form import first_lyapunov
 from rotorlib.stability import eigenvalues, threshold_speed
 from rotorlib.statics import static_equilibrium
 

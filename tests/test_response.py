@@ -61,12 +61,12 @@ def test_bad_inputs():
 def test_linearised_films_equal_linear_bearings_with_their_coefficients():
     """On the Jeffcott rotor (two films, no stand-in) the response with the films linearised at a speed equals the
     response of the same rotor on two linear bearings carrying those films' eight coefficients there
-    (rotorlib.stability.bearing_coefficients): 1e-9 relative to the largest amplitude (the same matrices, one built
-    by the description, one by the linearisation)."""
+    (rotorlib.film_coefficients.bearing_coefficients): 1e-9 relative to the largest amplitude (the same matrices, one
+    built by the description, one by the linearisation)."""
     import dataclasses
 
     from rotorlib.description import LinearBearing
-    from rotorlib.stability import bearing_coefficients
+    from rotorlib.film_coefficients import bearing_coefficients
 
     jeff = rl.load_rotor("data/jeffcott_two_journals.toml")
     for s in (2000.0, 3500.0):

@@ -15,9 +15,9 @@ import pytest
 
 import rotorlib as rl
 from rotorlib.errors import InputError
+from rotorlib.film_coefficients import bearing_coefficients, short_bearing_coefficients
 from rotorlib.newmark import integrate
 from rotorlib.stability import (
-    bearing_coefficients,
     eigenvalues,
     linear_stability,
     lund_threshold,
@@ -26,7 +26,6 @@ from rotorlib.stability import (
     rigid_rotor_model,
     rigid_rotor_threshold,
     rigid_speed_bar,
-    short_bearing_coefficients,
     stability_map,
     threshold_speed,
 )

@@ -509,7 +509,7 @@ def _quick_sweep(fx: Fixtures, **kw: Any) -> Any:
 
 
 def argument_probes() -> Iterator[Probe]:
-    from rotorlib import runup, stability
+    from rotorlib import film_coefficients, runup, stability
     from rotorlib.regime_tables import RegimeRow
     from rotorlib.response import unbalance_response
 
@@ -726,13 +726,13 @@ def argument_probes() -> Iterator[Probe]:
     yield from _speeds_probes("stability_map", lambda fx, v: stability.stability_map(fx.rig, v, n_modes=2))
     yield from _int_probes("stability_map", "n_modes",
                            lambda fx, v: stability.stability_map(fx.rig, [3000.0], n_modes=v))
-    yield from _speeds_probes("bearing_coefficients", lambda fx, v: stability.bearing_coefficients(fx.rig, v))
+    yield from _speeds_probes("bearing_coefficients", lambda fx, v: film_coefficients.bearing_coefficients(fx.rig, v))
     yield from _speed_probes("linear_stability", lambda fx, v: stability.linear_stability(fx.rig, v), zero_ok=False)
     yield from _speed_probes("eigenvalues", lambda fx, v: stability.eigenvalues(fx.rig, v), zero_ok=False)
-    yield Probe("args", "journal_matrices: model a Rotor", lambda fx: stability.journal_matrices(fx.rig, 3000),
+    yield Probe("args", "journal_matrices: model a Rotor", lambda fx: film_coefficients.journal_matrices(fx.rig, 3000),
                 "either", ("model",))
     yield Probe("args", "journal_matrices: speed_rpm '3000'",
-                lambda fx: stability.journal_matrices(fx.model, "3000"), "error", ("speed",))
+                lambda fx: film_coefficients.journal_matrices(fx.model, "3000"), "error", ("speed",))
     for v in (0.0, 1.0, "0.5", None, math.nan, -0.2):
         yield Probe("args", f"rigid_rotor_threshold: eccentricity = {v!r}",
                     lambda fx, v=v: stability.rigid_rotor_threshold(v), "error", ("eccentricity",))
