@@ -83,7 +83,7 @@ jeffcott_two_journals.toml, 4,350-5,000 rev/min every 50, 200 + 100 revolutions)
 whirl and whip (loading conditions 1 and 2, 200 rev/min grid) 0.96-1.8 (quasi-periodic and chaotic whip fluctuate
 by a few per cent). Transients measure below: the Jeffcott's at 4,150-4,300 rev/min, just under its linear
 threshold (4,321 rev/min), keep 0.34-0.90 (rates -1.5 to -0.15 1/s, tending to 0 at the threshold as the linear
-growth rate does), the rig's second-mode lines of the second loading condition at 12,000-13,000 rev/min 0.46-0.70
+growth rate does), the rig's second-mode lines of loading condition 2 at 12,000-13,000 rev/min 0.46-0.70
 (tests/test_any_rotor_sweeps.py)."""
 
 UNSTABLE_BAND = 1.25

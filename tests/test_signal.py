@@ -1,4 +1,4 @@
-"""Tests of rotorlib.signal against closed forms (window kernels, noise statistics) and a second
+"""Tests of rotorlib.signal and rotorlib.peaks against closed forms (window kernels, noise statistics) and a second
 method.
 
 Signals are built here at N = 128 samples per revolution over R = 100 revolutions unless stated, so
