@@ -97,12 +97,6 @@ def _samples(x: object, where: str, name: str = "x", min_samples: int = 1) -> np
     return a
 
 
-def _samples_per_rev(n: object, where: str) -> int:
-    if isinstance(n, bool) or not isinstance(n, int | np.integer) or int(n) < 4:
-        raise InputError(f"{where}: samples_per_rev = {n!r}: allowed: an integer >= 4")
-    return int(n)
-
-
 def _offset(offset: object, samples_per_rev: int, where: str) -> int:
     if (
         isinstance(offset, bool)
@@ -347,7 +341,7 @@ def cascade(
     ([50.0, 60.0], [1.0, 1.0])
     """
     where = "cascade"
-    N = _samples_per_rev(samples_per_rev, where)
+    N = checks.positive_int(samples_per_rev, where, "samples_per_rev", low=4)
     name = _window_name(window, where)
     a = _samples(signals, where, "signals", min_samples=max(MIN_SAMPLES, N))
     if a.ndim != 2:
@@ -432,7 +426,7 @@ def poincare_section(x: np.ndarray, samples_per_rev: int, offset: int = 0) -> np
     [[0.0, 4.0], [8.0, 12.0]]
     """
     where = "poincare_section"
-    N = _samples_per_rev(samples_per_rev, where)
+    N = checks.positive_int(samples_per_rev, where, "samples_per_rev", low=4)
     off = _offset(offset, N, where)
     a = _samples(x, where, min_samples=N)
     return a[..., off::N]
