@@ -29,6 +29,7 @@ __all__ = [
     "OcvirkComparison",
     "ocvirk_comparison",
     "ocvirk_force",
+    "ocvirk_locus",
     "pi_film_force",
     "quadrature_difference",
     "random_film_states",
@@ -51,6 +52,26 @@ def ocvirk_force(x: float, y: float) -> np.ndarray:
         raise InputError(f"ocvirk_force: (x, y) = ({x!r}, {y!r}): allowed: 0 < eccentricity < 1")
     er, et = np.array([x, y]) / e, np.array([-y, x]) / e
     return -4 * e**2 / (1 - e**2) ** 2 * er + np.pi * e / (1 - e**2) ** 1.5 * et
+
+
+def ocvirk_locus(eccentricities) -> tuple[np.ndarray, np.ndarray]:
+    """The short bearing's static equilibrium locus ``(x, y)`` (over the clearance) under a load along -y.
+
+    The attitude angle from the load line is ``atan(pi sqrt(1 - e^2) / (4 e))`` in the sense of rotation, so the
+    journal sits at ``(e sin(phi), -e cos(phi))``: a semicircle-like curve from the bottom of the bearing (e -> 1)
+    to its centre (e -> 0).
+
+    Examples
+    --------
+    >>> x, y = ocvirk_locus([0.5])
+    >>> bool(np.allclose(ocvirk_force(x[0], y[0]), [0.0, np.hypot(*ocvirk_force(x[0], y[0]))]))   # along +y
+    True
+    """
+    e = np.asarray(eccentricities, dtype=float)
+    if not np.all((e > 0) & (e < 1)):
+        raise InputError(f"ocvirk_locus: eccentricities = {eccentricities!r}: allowed: values in (0, 1)")
+    att = np.arctan2(np.pi * np.sqrt(1 - e**2), 4 * e)
+    return e * np.sin(att), -e * np.cos(att)
 
 
 @cache
