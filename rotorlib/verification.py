@@ -1,5 +1,7 @@
-"""Checks of the Newmark integrator (``rotorlib.newmark``) against properties it must have and against other methods.
+"""Checks of the lumped-mass stiffness and of the Newmark integrator (``rotorlib.newmark``) against closed forms,
+properties they must have and other methods.
 
+* The shaft's stiffness matrix against the cantilever's closed form (:func:`cantilever_error`).
 * The linear rotor's steady unbalance response against the frequency-domain solution
   (:func:`linear_response_errors`, via :func:`rotorlib.response.unbalance_response`): the trapezoidal rule's
   frequency error is ``(omega h)^2 / 12``, so the error falls as the square of the step.
@@ -21,13 +23,13 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import eigh
 
 from . import checks
 from .cache import memoize
 from .description import Rotor
 from .errors import InputError
-from .model import LinearModel, build_model, rayleigh_coefficients
+from .lmm import lmm_shaft
+from .model import LinearModel, build_model, rayleigh_coefficients, undamped_frequencies
 from .newmark import NewmarkScheme, TimeResult, integrate, integrate_batch
 from .reference import integrate_ivp
 from .response import unbalance_response
@@ -36,6 +38,7 @@ from .signal import poincare_section
 __all__ = [
     "Dop853Comparison",
     "LinearResponseCheck",
+    "cantilever_error",
     "dop853_comparison",
     "harmonic_amplitudes",
     "lightly_damped",
@@ -77,9 +80,38 @@ def lightly_damped(model: LinearModel, ratio: float = 1e-3) -> LinearModel:
     if not 0 < ratio < 1:
         raise InputError(f"lightly_damped: ratio = {ratio!r}: allowed: 0 < ratio < 1")
     h = m.n_dof // 2
-    w = np.sqrt(eigh(m.K[:h, :h], m.M[:h, :h], eigvals_only=True)[:2])
+    w = undamped_frequencies(m.M[:h, :h], m.K[:h, :h])[:2]
     alpha, beta = rayleigh_coefficients(w[0], w[1], ratio, ratio)
     return dataclasses.replace(m, C=alpha * m.M + beta * m.K, alpha=alpha, beta=beta)
+
+
+def cantilever_error(rotor: Rotor, load: float = 10.0) -> float:
+    """Relative error of the LMM shaft, clamped at its first node, under a tip load at its last: the deflection and
+    slope against ``P L^3 / (3 EI)`` and ``P L^2 / (2 EI)``.
+
+    Only the shaft's stiffness (:func:`rotorlib.lmm.lmm_shaft`, bearings left out); the shaft must be uniform (one
+    ``E I`` for every lumped-mass section).
+
+    Examples
+    --------
+    >>> from rotorlib import load_rotor
+    >>> cantilever_error(load_rotor("data/rig.toml")) < 1e-10
+    True
+    """
+    checks.rotor(rotor, "cantilever_error", model=False)
+    secs = [s for s in rotor.sections if s.lmm]
+    ei = {s.E * s.I for s in secs}
+    if len(ei) != 1:
+        raise InputError(f"{rotor.name}: cantilever_error: {len(ei)} different EI along the shaft: allowed: a uniform "
+                         "shaft")
+    EI = ei.pop()
+    L = sum(s.length for s in secs)
+    _, _, Kx, _, _ = lmm_shaft(rotor)
+    n = Kx.shape[0]
+    free = np.arange(2, n)
+    u = np.linalg.solve(Kx[np.ix_(free, free)], np.eye(n)[free, n - 2] * load)
+    tip, slope = u[-2], u[-1]
+    return float(max(abs(tip / (load * L**3 / (3 * EI)) - 1), abs(slope / (load * L**2 / (2 * EI)) - 1)))
 
 
 def harmonic_amplitudes(q: np.ndarray, steps_per_rev: int) -> np.ndarray:
@@ -177,7 +209,7 @@ def undamped_energy_drift(rotor: Rotor, speed_rpm: float, revolutions: int, step
     ((320,), True)
     """
     where = "undamped_energy_drift"
-    checks.rotor(rotor, where)
+    checks.rotor(rotor, where, model=False)
     free = build_model(rotor.replace(gravity=0.0, damping=None, unbalances=()), "lmm", "spring")
     free = dataclasses.replace(free, C=np.zeros_like(free.C))  # the bearing dampers too
     rng = np.random.default_rng(seed)
@@ -210,6 +242,7 @@ def step_halving_errors(rotor: Rotor, speed_rpm: float, steps: Sequence[int], ga
     2
     """
     where = "step_halving_errors"
+    checks.rotor(rotor, where, model=False)
     steps = _steps(steps, where)
     ref_n = checks.positive_int(reference_steps, where, "reference_steps")
     if any(ref_n % n for n in steps):
@@ -264,7 +297,7 @@ def dop853_comparison(rotor: Rotor, speeds_rpm: Sequence[float], steps: Sequence
     ((2,), True)
     """
     where = "dop853_comparison"
-    checks.rotor(rotor, where)
+    checks.rotor(rotor, where, model=False)
     steps = _steps(steps, where)
     spr = checks.positive_int(samples_per_rev, where, "samples_per_rev")
     revs = checks.positive_int(revolutions, where, "revolutions")
