@@ -110,11 +110,11 @@ def plot_capone_vs_ocvirk(comparison: OcvirkComparison, printed: np.ndarray | No
     ax1.semilogy(e, c.tangential_ocvirk, "k--", lw=1, label="Ocvirk, tangential")
     ax1.semilogy(e[::3], c.radial[::3], "o", mfc="none", label="rotorlib, radial")
     ax1.semilogy(e[::3], c.tangential[::3], "s", mfc="none", label="rotorlib, tangential")
-    ax1.set(xlabel="eccentricity ratio e/c", ylabel="force / σ", title="(a) Journal at rest on the +x axis")
+    ax1.set(xlabel="eccentricity e/c", ylabel="force / σ", title="(a) Journal at rest on the +x axis")
     ax1.legend()
     ax2.semilogy(e, np.maximum(c.relative_difference, 1e-17), "o-", ms=3)
     ax2.axhline(tolerance, **_TARGET, label="test tolerance")
-    ax2.set(xlabel="eccentricity ratio e/c", ylabel="max |f − f_Ocvirk| / |f_Ocvirk|",
+    ax2.set(xlabel="eccentricity e/c", ylabel="max |f − f_Ocvirk| / |f_Ocvirk|",
             title=f"(b) rotorlib against Ocvirk, worst of {c.angles.size} angles", ylim=(1e-17, 1e-8))
     ax2.legend()
     if printed is not None:
@@ -123,7 +123,7 @@ def plot_capone_vs_ocvirk(comparison: OcvirkComparison, printed: np.ndarray | No
         ax3.plot(e, printed[:, 1] / c.tangential_ocvirk, "C1-", label="minus printed, tangential / Ocvirk")
         ax3.plot(e, c.radial / c.radial_ocvirk, "k:", label="rotorlib / Ocvirk")
         ax3.plot(e, c.tangential / c.tangential_ocvirk, "k:")
-        ax3.set(xlabel="eccentricity ratio e/c", ylabel="ratio", ylim=(-1.5, 1.5),
+        ax3.set(xlabel="eccentricity e/c", ylabel="ratio", ylim=(-1.5, 1.5),
                 title="(c) Printed Eq. (12) at Y = 0: tangential reversed")
         ax3.legend()
     return fig
@@ -236,7 +236,7 @@ def plot_step_study(studies: Mapping[int, StepStudy], chosen: int | None = 128, 
     ...                {64: np.array([3.0]), 128: np.array([2.5])}, {64: {}, 128: {}})
     >>> fig = plot_step_study({1: st, 2: st})
     >>> [ax.get_title() for ax in fig.axes]
-    ['Peak-to-peak against 128 steps, LC1', 'Peak-to-peak against 128 steps, LC2']
+    ['Peak-to-peak error against 128 steps, LC1', 'Peak-to-peak error against 128 steps, LC2']
     >>> plt.close(fig)
     """
     if not studies or not all(isinstance(s, StepStudy) for s in studies.values()):
@@ -251,7 +251,7 @@ def plot_step_study(studies: Mapping[int, StepStudy], chosen: int | None = 128, 
         ax.axhline(target, **_TARGET)
         if chosen is not None:
             ax.axvline(chosen, color="grey", lw=0.8, ls="--")
-        ax.set(xlabel="steps per revolution", title=f"Peak-to-peak against {st.reference_steps} steps, LC{lc}")
+        ax.set(xlabel="steps per revolution", title=f"Peak-to-peak error against {st.reference_steps:,} steps, LC{lc}")
         _step_axis(ax, st.steps)
     axes[0].set_ylabel("relative peak-to-peak error (larger of x, y)")
     axes[-1].legend(fontsize=7)

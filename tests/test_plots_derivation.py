@@ -88,8 +88,8 @@ def test_step_study_one_panel_per_loading():
                    {64: [None, None], 128: [None, None], 256: [None, None]},
                    {n: np.full(2, 2.0) for n in (64, 128, 256)}, {64: {}, 128: {}, 256: {}})
     fig = plot_step_study({1: st, 2: st})
-    assert [ax.get_title() for ax in fig.axes] == ["Peak-to-peak against 256 steps, LC1",
-                                                    "Peak-to-peak against 256 steps, LC2"]
+    assert [ax.get_title() for ax in fig.axes] == ["Peak-to-peak error against 256 steps, LC1",
+                                                    "Peak-to-peak error against 256 steps, LC2"]
     assert np.allclose(fig.axes[0].get_lines()[0].get_ydata(), [0.01, 0.0025])
     assert len(plot_step_study({1: st}).axes) == 1
     with pytest.raises(InputError):
