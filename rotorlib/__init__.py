@@ -17,13 +17,14 @@ The public API (kept stable for notebooks, scripts and users):
 
 from .bearings.short import capone_force, capone_jacobian
 from .continuation import Branch, continue_branch, self_excited_branch
-from .description import Rotor, load_rotor, rotor_from_dict
+from .description import Rotor
 from .errors import ContactError, DivergenceError, InputError, RotorFileError, RotorlibError
 from .modal import CampbellResult, ModalResult, campbell, damped_critical_speeds, modal
 from .model import LinearModel, build_model, rayleigh_coefficients
 from .newmark import integrate
 from .periodic import PeriodicOrbit, periodic_orbit
 from .regimes import format_regime_table
+from .rotor_file import load_rotor, rotor_from_dict
 from .stability import threshold_speed
 from .statics import static_equilibrium
 from .sweeps import Sweep, loading_condition, sweep

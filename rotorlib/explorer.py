@@ -45,7 +45,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .description import Rotor, load_rotor
+from .description import Rotor
+from .rotor_file import load_rotor
 from .errors import InputError, RotorlibError
 from .newmark import TimeResult, integrate
 from .parameters import (

@@ -784,8 +784,8 @@ def rigid_hopf(eccentricity: float, journal: JournalBearing | None = None, gravi
     """
     e = checks.finite(eccentricity, "rigid_hopf", "eccentricity", low=0, high=1, low_open=True, high_open=True)
     if journal is None:
-        from .description import load_rotor
         from .paths import DATA
+        from .rotor_file import load_rotor
 
         journal = load_rotor(DATA / "rig.toml").journal
     sbar, _ = rigid_rotor_threshold(e)

@@ -890,7 +890,7 @@ def test_a_station_inside_a_section_splits_it_and_the_fem_shares_its_elements():
 
 
 def test_elements_are_shared_so_that_they_add_up():
-    from rotorlib.description import _share_elements
+    from rotorlib.rotor_file import _share_elements
 
     for n, fractions in ((12, [0.25, 0.5, 0.25]), (10, [0.15, 0.3, 0.55]), (3, [0.01, 0.01, 0.98]), (7, [1.0])):
         shares = _share_elements(n, fractions)
