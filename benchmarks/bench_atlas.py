@@ -43,7 +43,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import rotorlib as rl
-from rotorlib import atlas
+from rotorlib import atlas, atlas_cluster
 
 TARGET = 0.8
 
@@ -167,7 +167,7 @@ def main() -> int:
     foreign: list[dict[str, float]] = []
     cpu: list[float] = []
     spawn = multiprocessing.get_context("spawn")
-    with atlas.local_cluster(2) as cluster, Client(cluster, set_as_default=False) as client, \
+    with atlas_cluster.local_cluster(2) as cluster, Client(cluster, set_as_default=False) as client, \
             concurrent.futures.ProcessPoolExecutor(2, mp_context=spawn, initializer=_warm) as pool:
         paths = client.run(_warm)
         print(f"workers import rotorlib from {sorted(set(paths.values()))}")

@@ -62,7 +62,8 @@ def main(argv: list[str]) -> int:
         # the sweep cache reads ROTORLIB_CACHE when rotorlib.paths is imported: a cold cache of our own
         os.environ["ROTORLIB_CACHE"] = cache_dir
         import rotorlib
-        from rotorlib.explorer import CASCADE_SPEEDS, ExplorerFigure, ExplorerSettings, compute_cascade, compute_state
+        from rotorlib.explorer import CASCADE_SPEEDS, ExplorerSettings, compute_cascade, compute_state
+        from rotorlib.explorer_view import ExplorerFigure
 
         load_before = machine_load()
         rotor = rotorlib.load_rotor(REPO / "data" / "rig.toml")
@@ -130,7 +131,7 @@ def main(argv: list[str]) -> int:
             import contextlib
             import io
 
-            from rotorlib.explorer import Explorer
+            from rotorlib.explorer_view import Explorer
 
             with contextlib.redirect_stdout(io.StringIO()):  # outside a kernel, display() prints reprs
                 ex = Explorer(rotor, settings.speed_rpm)

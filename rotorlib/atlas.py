@@ -47,32 +47,19 @@ the paper's Table 5 rows of one line; :func:`onsets` the turning points (:func:`
 read off the per-speed categories) of every line along one axis, to draw the whip onset against the phase or the
 magnitude.
 
-**Threads.** Every chunk runs its numba kernel single-threaded (``numba.set_num_threads(1)``; local workers also
-get ``NUMBA_NUM_THREADS=1``): the parallelism is one worker process per core, so two workers use two cores without
-oversubscription. Start remote workers the same way: ``dask worker ADDRESS --nworkers N --nthreads 1``.
-
-**Scripts.** A script that runs a study on the local cluster must call :meth:`Study.run` under
-``if __name__ == "__main__":`` (Python's rule for spawned processes: each worker process starts by importing the
-script); its imports may stay at the top. Such a worker has imported numba before its nanny sets
-``NUMBA_NUM_THREADS=1``, and numba, which reads the variable at import and again at every compilation, refused the
-first compilation of a task ("Cannot set NUMBA_NUM_THREADS ... currently have 1, trying to set 2"); each task now
-re-reads numba's configuration before starting numba's thread pool (``_numba_follows_environment``), so it works
-like a notebook does.
+**Threads and scripts**: :mod:`rotorlib.atlas_cluster`.
 """
 
 from __future__ import annotations
 
-import contextlib
 import itertools
 import json
 import math
-import numbers
 import os
 import socket
-import tempfile
 import time
 import uuid
-from collections.abc import Callable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -80,8 +67,12 @@ from typing import Any
 import numpy as np
 
 from . import checks, paths
+from .atlas_cluster import ENV_SCHEDULER, check_cluster, connect, numba_follows_environment, wait_for_workers
+from .atlas_dataset import FEATURE_SEP, KIND_CODES, STATUS_NOT_COMPUTED, gather, labelled
+from .atlas_grid import Chunk, cut, resolve
 from .cache import (
     atomic_save_npz,
+    atomic_write,
     atomic_write_bytes,
     enabled,
     input_key,
@@ -94,14 +85,13 @@ from .description import Rotor, rotor_from_plain
 from .errors import InputError, RotorlibError
 from .landmarks import involving, landmarks
 from .newmark import CONTACT_ECCENTRICITY, NewmarkScheme
-from .parameters import apply, film_name, parameter
-from .regimes import CATEGORIES, DECAY_FRACTION, KINDS, Regime, RegimeRow
+from .regimes import KINDS, Regime, RegimeRow
+from .settings import PROTOCOL
 from .signal import component_sort_key
 from .sweeps import MIN_REVOLUTIONS, Sweep, named_at_rest, sweep
 
-__all__ = ["ENV_SCHEDULER", "RunReport", "Study", "category_names", "local_cluster", "onsets", "regime_table"]
+__all__ = ["RunReport", "Study", "category_names", "onsets", "regime_table"]
 
-ENV_SCHEDULER = "ROTORLIB_DASK_SCHEDULER"
 # Speeds per chunk when not given: sweep's own batch size; small enough for load balance and fine-grained resume,
 # large enough that the per-task cost (model, static equilibria, reference modes, scheduling) stays below 2 %.
 CHUNK_SPEEDS = 24
@@ -109,58 +99,18 @@ CHUNK_SPEEDS = 24
 # few seconds; remote ones that are started by hand may need the argument raised)
 WORKER_TIMEOUT_S = 30.0
 
-# Codes of the dataset (legends in the variables' flag_values / flag_meanings, CF style); -1: no regime (status).
-# Categories are coded when the dataset is assembled (a rotor named by its modes has its own): module docstring.
-KIND_CODES = {k: i for i, k in enumerate(KINDS)}
-STATUS_MEANINGS = ("not-computed", "ok", "contact", "newton-failure", "non-finite")  # codes -1, 0, 1, 2, 3
-STATUS_NOT_COMPUTED = -1
-FEATURE_SEP = ", "
-
 # the keyword parameters of Study (rotorlib.parameters aliases), in dataset order before those of `axes`
 _KEYWORDS = ("phase_deg", "me", "clearance", "viscosity")
 
 
 # --------------------------------------------------------------------------------------------------------------
-# Plain data <-> Rotor
-# --------------------------------------------------------------------------------------------------------------
-# --------------------------------------------------------------------------------------------------------------
 # The task: one chunk, reduced inside the worker
 # --------------------------------------------------------------------------------------------------------------
-def _numba_follows_environment() -> None:
-    """Make numba's configuration agree with ``NUMBA_NUM_THREADS`` as this process's environment now says.
-
-    numba reads its configuration when it is imported and reads the environment again at every compilation; if
-    ``NUMBA_NUM_THREADS`` changed in between and the thread pool has started, that compilation raises "Cannot set
-    NUMBA_NUM_THREADS to a different value once the threads have been launched". This is what happens on a
-    worker of :func:`local_cluster` when the client is a script that imports rotorlib at its top: a spawned worker
-    process starts by importing the client's main module, so numba is imported (pool size: the number of cores)
-    before the nanny sets the worker's environment (``NUMBA_NUM_THREADS=1``); the task then starts the pool with
-    the stale size and its first compilation fails. (Notebooks, and scripts that import rotorlib inside
-    ``if __name__ == "__main__":``, have no main module to import, or one that does not import numba.)
-
-    Re-reading the configuration before the pool starts lets the variable take effect. If the pool is already
-    running, the variable is set back to the pool's size instead, so that compilations go on: each task still runs
-    on one thread (``numba.set_num_threads(1)``), the extra pool threads stay idle.
-    """
-    import numba
-
-    want = os.environ.get("NUMBA_NUM_THREADS")
-    try:
-        if want is None or int(want) == numba.config.NUMBA_NUM_THREADS:
-            return
-    except ValueError:
-        return  # not a number: numba's own error at the next compilation says what is wrong
-    try:
-        numba.config.reload_config()
-    except RuntimeError:  # the pool runs with the old size (nothing of the configuration was changed)
-        os.environ["NUMBA_NUM_THREADS"] = str(numba.config.NUMBA_NUM_THREADS)
-
-
 def _run_chunk(spec: dict[str, Any]) -> dict[str, Any]:
     """Sweep one chunk's speeds and reduce each to the per-point outputs (plain data in, plain data out)."""
     import numba
 
-    _numba_follows_environment()  # before get_num_threads() starts the pool
+    numba_follows_environment()  # before get_num_threads() starts the pool
     t0, cpu0 = time.perf_counter(), time.thread_time()
     threads = numba.get_num_threads()
     numba.set_num_threads(1)  # one core per task: parallelism comes from the workers
@@ -213,16 +163,6 @@ def _run_chunk(spec: dict[str, Any]) -> dict[str, Any]:
 # --------------------------------------------------------------------------------------------------------------
 # Study
 # --------------------------------------------------------------------------------------------------------------
-@dataclass(frozen=True)
-class Chunk:
-    """One task of a study: the speeds ``speeds`` (a slice of the speed axis) at one point of the other axes."""
-
-    key: str
-    index: tuple[int, ...]  # position on the varying axes (Study.dims[1:])
-    params: dict[str, float]  # every grid parameter's value at this chunk, by name (Study.values' names)
-    speeds: slice
-
-
 @dataclass
 class RunReport:
     """What :meth:`Study.run` did.
@@ -258,36 +198,6 @@ class RunReport:
     def throughput(self) -> float:
         """Speed-steps per second of wall time (NaN when nothing was computed)."""
         return self.speed_steps / self.seconds if self.computed and self.seconds > 0 else float("nan")
-
-
-def _default(rotor: Rotor, name: str) -> Any:
-    """What a keyword parameter of :class:`Study` left at None stands for (None: not a parameter of the grid)."""
-    if name == "phase_deg":
-        return (0.0, 180.0) if len(rotor.unbalances) == 2 else None
-    if name == "me":
-        shared = {u.me for u in rotor.unbalances}
-    else:
-        shared = {getattr(j, name) for j in rotor.journals}
-    return shared.pop() if len(shared) == 1 else None
-
-
-def _values(name: str, v: Any, low: str) -> tuple[list[float], bool]:
-    """A scalar fixes a parameter (scalar coordinate); a sequence makes it an axis. Returns (values, is_axis)."""
-    is_axis = not isinstance(v, numbers.Real)
-    try:
-        vals = [float(x) for x in np.atleast_1d(np.asarray(v, dtype=float)).ravel()] if is_axis else [float(v)]
-    except (TypeError, ValueError):
-        raise InputError(f"Study: {name} = {v!r}: allowed: a number or a sequence of numbers") from None
-    if isinstance(v, bool) or not vals or (is_axis and np.ndim(v) != 1):
-        raise InputError(f"Study: {name} = {v!r}: allowed: a number or a non-empty 1-D sequence of numbers")
-    ok = {"any": lambda x: True, ">= 0": lambda x: x >= 0, "> 0": lambda x: x > 0}[low]
-    bad = [x for x in vals if not (math.isfinite(x) and ok(x))]
-    if bad:
-        raise InputError(f"Study: {name} holds {bad[0]!r}: allowed: finite numbers" + ("" if low == "any" else
-                                                                                         f" {low}"))
-    if len(set(vals)) != len(vals):
-        raise InputError(f"Study: {name} = {vals}: allowed: distinct values (each labels a row of the atlas)")
-    return vals, is_axis
 
 
 class Study:
@@ -361,9 +271,9 @@ class Study:
         *,
         axes: Mapping[str, float | Sequence[float]] | None = None,
         film: int | str | None = None,
-        revolutions: int = 100,
-        discard: int = 200,
-        steps_per_rev: int = 128,
+        revolutions: int = PROTOCOL.revolutions,
+        discard: int = PROTOCOL.discard,
+        steps_per_rev: int = PROTOCOL.steps_per_rev,
         model: str = "lmm",
         gamma: float = 0.0,
         contact_eccentricity: float = CONTACT_ECCENTRICITY,
@@ -388,55 +298,19 @@ class Study:
         if speeds_rpm is None:
             raise InputError("Study: no speeds: allowed: speeds_rpm (or axes['speed']), a strictly increasing "
                              "sequence of speeds > 0 rev/min")
-        speeds = np.asarray(list(speeds_rpm) if isinstance(speeds_rpm, range) else speeds_rpm, dtype=float)
-        if speeds.ndim != 1 or speeds.size == 0 or not np.all(np.isfinite(speeds)) or np.any(speeds <= 0) \
-                or np.any(np.diff(speeds) <= 0):
-            raise InputError(f"Study: speeds_rpm = {speeds_rpm!r}: allowed: a non-empty, strictly increasing "
-                             "sequence of speeds > 0 rev/min")
+        speeds = checks.speeds(speeds_rpm, "Study", increasing=True)
         for name, v, low in (("revolutions", revolutions, MIN_REVOLUTIONS), ("discard", discard, 0),
                              ("steps_per_rev", steps_per_rev, 8)):
-            if isinstance(v, bool) or not isinstance(v, int | np.integer) or v < low:
-                raise InputError(f"Study: {name} = {v!r}: allowed: a whole number >= {low}")
-        if model not in ("lmm", "fem"):
-            raise InputError(f"Study: model = {model!r}: allowed: 'lmm' or 'fem'")
+            checks.positive_int(v, "Study", name, low=low)
+        checks.choice(model, ("lmm", "fem"), "Study", "model")
         NewmarkScheme(gamma)  # refuses a bad gamma here rather than in every task
         checks.contact_eccentricity(contact_eccentricity, "Study")
-        named = {n: parameter(rotor, n, "Study") for n in axes}
         keywords = {"phase_deg": phase_deg, "me": me, "clearance": clearance, "viscosity": viscosity}
-        given: dict[str, Any] = {}
-        for name, v in keywords.items():
-            if name in axes:
-                if v is not None:
-                    raise InputError(f"Study: {name} given twice (as a keyword and in axes): allowed: one of them")
-                continue  # the axes' place in the dataset order
-            if v is None:  # the default, unless a name of `axes` sets the same value
-                v = _default(rotor, name)
-                if v is None or any(parameter(rotor, name, "Study").overlaps(p) for p in named.values()):
-                    continue
-            given[name] = v
-        given.update(axes)
-        # by canonical name (bearing[B].viscosity is journal[B].viscosity): the dataset's coordinate names
-        resolved = [(n, named.get(n) or parameter(rotor, n, "Study")) for n in given]
-        for i, (a, pa) in enumerate(resolved):
-            for b, pb in resolved[:i]:
-                if pa.overlaps(pb):
-                    raise InputError(f"Study: parameters {b!r} and {a!r} set the same value of {rotor.name}: "
-                                     "allowed: one of them")
-        params = {p.name: p for _, p in resolved}
-        given = {p.name: given[n] for n, p in resolved}
-        names = list(params)
+        params, self.values, grid_axes = resolve(rotor, keywords, axes)
         self.rotor = rotor
         self.speeds_rpm = speeds
         #: the parameters of the grid by name (rotorlib.parameters), in dataset order
         self.parameters = params
-        self.values: dict[str, list[float]] = {}
-        grid_axes = []
-        for name, p in params.items():
-            low = {"phase_deg": "any", "relative_phase": "any", "me": ">= 0"}.get(p.kind, "> 0")
-            vals, is_axis = _values(name, given[name], low)
-            self.values[name] = vals
-            if is_axis:
-                grid_axes.append(name)
         #: dimension names of the dataset's variables: speed first, then the parameters given as sequences
         self.dims: tuple[str, ...] = ("speed_rpm", *grid_axes)
         self.settings = {"revolutions": int(revolutions), "discard": int(discard),
@@ -455,21 +329,9 @@ class Study:
         bounds = np.linspace(0, n, pieces + 1).round().astype(int)  # even slices
         self._slices = [slice(int(a), int(b)) for a, b in itertools.pairwise(bounds)]
         self.chunk_speeds = chunk_speeds
-        self._specs: dict[str, dict[str, Any]] = {}
-        self.chunks: list[Chunk] = []
         code = source_key(__name__)  # the sweep, the solver and the classifier: a chunk's numbers depend on them
-        for idx in itertools.product(*(range(len(self.values[a])) for a in grid_axes)):
-            at = dict(zip(grid_axes, idx, strict=True))
-            p = {name: self.values[name][at.get(name, 0)] for name in names}
-            variant = apply(rotor, p, "Study")
-            for sl in self._slices:
-                # the variant holds every value of the description, those of the grid's parameters included: the
-                # key covers every parameter, the speeds and the settings
-                spec = {"code": code, "rotor": variant.to_dict(),
-                        "speeds_rpm": speeds[sl].tolist(), "dofs": list(self.dofs), **self.settings}
-                key = input_key(spec)
-                self._specs[key] = {**spec, "key": key}
-                self.chunks.append(Chunk(key, idx, p, sl))
+        self._specs, self.chunks = cut(rotor, speeds, self.values, grid_axes, self._slices,
+                                       {"code": code, "dofs": self.dofs}, self.settings)
         self._by_key = {c.key: c for c in self.chunks}
         if len(self._specs) != len(self.chunks):  # two grid points giving one rotor: cannot happen with distinct values
             raise InputError("Study: two chunks have the same inputs: allowed: distinct grid values")
@@ -606,8 +468,8 @@ class Study:
         -----
         From a script, call it under ``if __name__ == "__main__":`` when it starts a local cluster (the workers
         are spawned processes that import the script first). Importing rotorlib at the top of the script is fine;
-        it used to stop every task at its first numba compilation ("Scripts" in :mod:`rotorlib.atlas` says why and
-        what the task does about it).
+        it used to stop every task at its first numba compilation ("Scripts" in :mod:`rotorlib.atlas_cluster` says
+        why and what the task does about it).
         """
         if not (isinstance(worker_timeout_s, int | float) and 0 < worker_timeout_s < math.inf):
             raise InputError(f"Study.run: worker_timeout_s = {worker_timeout_s!r}: allowed: a number of seconds > 0")
@@ -648,11 +510,11 @@ class Study:
                 for c in todo:
                     done(_run_chunk(self._specs[c.key]))
             else:
-                with _connect(scheduler, n_workers) as client:
+                with connect(scheduler, n_workers) as client:
                     from distributed import as_completed
 
-                    _wait_for_workers(client, worker_timeout_s)
-                    _check_cluster(client)
+                    wait_for_workers(client, worker_timeout_s)
+                    check_cluster(client)
                     t0 = time.perf_counter()
                     futures = [client.submit(_run_chunk, self._specs[c.key], key=f"atlas-{c.key[:16]}-{token}",
                                              pure=False) for c in todo]
@@ -694,110 +556,16 @@ class Study:
             Assemble what is computed, marking the rest ``status = -1`` (default: refuse an unfinished study). A
             damaged chunk file counts as not computed (a CacheWarning names it; :meth:`run` recomputes it).
         """
-        import xarray as xr
-
         entries = self._entries()
         missing = [c for c in self.chunks if c.key not in entries]
         if missing and not partial:
             raise InputError(f"Study.dataset: {len(missing)} of {len(self.chunks)} chunks are not computed in "
                              f"{self.folder}: allowed: after run(), or with partial=True")
-        shape = (self.speeds_rpm.size, *(len(self.values[a]) for a in self.dims[1:]))
-        ints = {k: np.full(shape, -1 if k != "period" else 0, dtype=np.int8)
-                for k in ("kind", "category", "period", "status")}
-        floats = {k: np.full(shape, np.nan) for k in ("sub_hz", "sub_amplitude", "fn1_hz", "fn2_hz", "growth_rate",
-                                                      "line_ratio", "peak_to_peak", "newton_mean")}
-        strings = {k: np.full(shape, "", dtype=object) for k in ("category", "features", "error", "fn1_mode",
-                                                                 "fn2_mode")}
-        fn_ref = None
-        rules = set()
-        for c in self.chunks:
-            if c.key not in entries:
-                continue
-            z = entries[c.key]
-            meta = z["meta"]
-            at = (c.speeds, *c.index)
-            for k in ("kind", "period", "status"):  # the category is coded below, from its name
-                ints[k][at] = z[k]
-            for k in floats:
-                floats[k][at] = z[k]
-            for k in strings:
-                strings[k][at] = meta[k]
-            fn_ref = fn_ref or meta["fn_ref_hz"]
-            rules.add(meta["references"])
-        fn_ref = fn_ref or [math.nan, math.nan]
+        found = gather(self, entries)
         # one rule for the whole study (its variants differ in values the rule does not read); none computed yet:
         # the rule a sweep of the rotor itself follows
-        by_modes = "modes" in rules if rules else not named_at_rest(self.rotor)
-        legend = _category_legend(strings["category"], by_modes)
-        ints["category"] = np.vectorize(lambda c: legend.index(c) - 1 if c else -1, otypes=[np.int8])(
-            strings.pop("category"))
-        if not by_modes:  # the rig's dataset keeps its variables
-            del strings["fn1_mode"], strings["fn2_mode"], floats["growth_rate"], floats["line_ratio"]
-
-        def flags(codes: Sequence[str], low: int = -1) -> dict[str, Any]:
-            return {"flag_values": np.arange(low, low + len(codes), dtype=np.int8), "flag_meanings": " ".join(codes)}
-
-        dims = self.dims
-        data = {
-            "category": (dims, ints["category"], {"long_name": "regime category (rotorlib.regimes.Regime.category)",
-                                                  **flags([c.replace(" ", "_") for c in legend])}),
-            "kind": (dims, ints["kind"], {"long_name": "kind of motion (rotorlib.regimes.KINDS)",
-                                          **flags(("none", *KINDS))}),
-            "period": (dims, ints["period"], {"long_name": "Poincare period n (0: not periodic, or failed)"}),
-            "features": (dims, strings["features"].astype(str),
-                         {"long_name": "named spectral components of the motion, paper order, ', '-separated"}),
-            "sub_hz": (dims, floats["sub_hz"], {"units": "Hz", "long_name": "strongest subsynchronous line "
-                                                "(NaN: none, or failed)"}),
-            "sub_amplitude": (dims, floats["sub_amplitude"], {"units": "m", "long_name": "its amplitude (larger "
-                                                              "of the journal x and y spectra)"}),
-            "fn1_hz": (dims, floats["fn1_hz"], {"units": "Hz", "long_name": "line of the mode fn1_mode names (NaN: "
-                                                "none)" if by_modes else "observed first-mode whirl/whip frequency "
-                                                "(NaN: none)"}),
-            "fn2_hz": (dims, floats["fn2_hz"], {"units": "Hz", "long_name": "line of the mode fn2_mode names (NaN: "
-                                                "none)" if by_modes else "observed second-mode whirl/whip frequency "
-                                                "(NaN: none)"}),
-            "peak_to_peak": (dims, floats["peak_to_peak"], {"units": "m", "dof": self.dofs[1],
-                                                            "long_name": "peak-to-peak of the journal y"}),
-            "status": (dims, ints["status"], {"long_name": "integration status (rotorlib.newmark)",
-                                              **flags(STATUS_MEANINGS)}),
-            "error": (dims, strings["error"].astype(str), {"long_name": "why a failed point failed"}),
-            "newton_mean": (dims, floats["newton_mean"], {"long_name": "mean Newton iterations per step"}),
-        }
-        if by_modes:
-            for k in ("fn1_mode", "fn2_mode"):
-                data[k] = (dims, strings[k].astype(str), {"long_name": f"the mode whose line {k[:3]}_hz is ('': "
-                                                                       "none)"})
-            data["growth_rate"] = (dims, floats["growth_rate"], {"units": "1/s", "long_name": "growth rate of the "
-                                                                 "strongest non-synchronous line (NaN: none)"})
-            data["line_ratio"] = (dims, floats["line_ratio"], {"long_name": "its amplitude over the record's second "
-                                                               "half relative to the first (below "
-                                                               f"{DECAY_FRACTION}: decaying)"})
-        coords: dict[str, Any] = {"speed_rpm": ("speed_rpm", self.speeds_rpm, {"units": "rev/min",
-                                                                               "long_name": "shaft speed"})}
-        for name, p in self.parameters.items():
-            v, meta = self.values[name], {"units": p.units, "long_name": p.long_name}
-            coords[name] = ((name,), np.array(v), meta) if name in dims else ((), v[0], meta)
-        film = self.rotor.journals[self.film]
-        attrs = {
-            "title": f"rotorlib regime atlas of {self.rotor.name}",
-            "rotor_name": self.rotor.name,
-            "rotor": json.dumps(self.rotor.to_dict()),
-            "rotor_fingerprint": self.rotor.fingerprint(),
-            "parameters": "rotorlib.parameters names: " + ", ".join(self.parameters),
-            **({"unbalance_convention": "me: every unbalance; phase_deg: the angle of unbalance 2 from unbalance 1's "
-                                        "(paper: loading condition 1 = 0 deg, 2 = 180 deg)"}
-               if {"me", "phase_deg"} & set(self.parameters) else {}),
-            "film": film_name(self.rotor, self.film),
-            "journal_node": film.node,
-            "references": "modes" if by_modes else "at-rest",
-            "fn1_ref_hz": float(fn_ref[0]),
-            "fn2_ref_hz": float(fn_ref[1]),
-            "code": source_key(__name__),
-            "study_key": self.key,
-            "complete": int(not missing),
-            **{k: v for k, v in self.settings.items()},
-        }
-        return xr.Dataset(data, coords=coords, attrs=attrs)
+        by_modes = "modes" in found.rules if found.rules else not named_at_rest(self.rotor)
+        return labelled(self, found, by_modes, code=source_key(__name__), complete=not missing)
 
     def to_netcdf(self, path: str | Path, partial: bool = False, engine: str | None = None) -> Path:
         """Write :meth:`dataset` to a netCDF file atomically: ``path`` is whole or absent (or still the old file).
@@ -812,33 +580,7 @@ class Study:
             import importlib.util
 
             engine = "h5netcdf" if importlib.util.find_spec("h5py") is not None else "scipy"
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name + ".", suffix=".tmp")
-        os.close(fd)
-        try:
-            ds.to_netcdf(tmp, engine=engine)
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
-        return path
-
-
-def _mode_key(category: str) -> tuple:
-    """Sort key of a category by modes: by the modes' numbers, forward before backward (``mode 2 FW`` before
-    ``mode 10 FW``), single modes before pairs."""
-    parts = [m.split() for m in category.split("+")]
-    return len(parts), [(int(n), {"FW": 0, "BW": 1}.get(w, 2)) for _, n, w in parts]
-
-
-def _category_legend(categories: np.ndarray, by_modes: bool) -> list[str]:
-    """Category names in code order, code -1 first (``"none"``): the paper's five, or for naming by modes
-    ``synchronous``, the mode categories present, ``decaying``, ``other``."""
-    if not by_modes:
-        return ["none", *CATEGORIES]
-    fixed = ("synchronous", "decaying", "other")
-    present = {str(c) for c in np.ravel(categories) if c and c not in fixed}
-    return ["none", "synchronous", *sorted(present, key=_mode_key), "decaying", "other"]
+        return atomic_write(path, lambda tmp: ds.to_netcdf(tmp, engine=engine))
 
 
 def category_names(ds: Any) -> dict[int, str]:
@@ -859,87 +601,6 @@ def category_names(ds: Any) -> dict[int, str]:
                          "rotorlib.atlas.Study.dataset")
     # CF flag meanings are words: a category's blanks were written as underscores (no category holds one)
     return dict(zip((int(v) for v in values), (m.replace("_", " ") for m in meanings.split()), strict=True))
-
-
-def local_cluster(n_workers: int | None = None, **kwargs: Any):
-    """The ``distributed.LocalCluster`` that :meth:`Study.run` starts: one single-threaded process per worker.
-
-    Start one yourself to run several studies on it (``study.run(scheduler=cluster.scheduler_address)``) without
-    paying the start-up each time; use it as a context manager so that it is closed. Workers get
-    ``NUMBA_NUM_THREADS=1`` (unless this process's environment sets it), so that numba never starts more threads
-    than the one each task uses. ``kwargs`` go to ``LocalCluster``.
-
-    Parameters
-    ----------
-    n_workers
-        Default: one per usable core.
-    """
-    from distributed import LocalCluster
-
-    n = n_workers or len(os.sched_getaffinity(0))
-    # Nanny's env is set in the worker process after it has started, before it runs a task; numba reads it at
-    # import, which in a worker spawned for a script that imports rotorlib at its top comes first: the task
-    # reconciles the two (_numba_follows_environment). Not distributed.nanny.pre-spawn-environ: the nanny applies
-    # that to its own, i.e. this, process's os.environ and leaves it there, and numba here then refuses to compile
-    # ("Cannot set NUMBA_NUM_THREADS to a different value once the threads have been launched").
-    env = {"NUMBA_NUM_THREADS": os.environ.get("NUMBA_NUM_THREADS", "1"), **kwargs.pop("env", {})}
-    options = {"threads_per_worker": 1, "processes": True, "dashboard_address": None, **kwargs}
-    return LocalCluster(n_workers=n, env=env, **options)
-
-
-def _check_cluster(client: Any) -> None:
-    """Refuse a cluster whose scheduler or workers cannot import this rotorlib (before any task is sent).
-
-    The scheduler unpickles the tasks too (it needs ``rotorlib.atlas`` importable), the workers run them. A worker
-    that joins later is still checked, chunk by chunk, by :meth:`Study._store`.
-    """
-    here = source_hash()
-    try:
-        found = {"scheduler": client.run_on_scheduler(source_hash), **client.run(source_hash)}
-    except Exception as exc:
-        raise RotorlibError(f"atlas: the Dask cluster at {client.scheduler.address} cannot run rotorlib ({exc}): "
-                            "allowed: a scheduler and workers that import the same rotorlib as the client "
-                            "(install it there, or set PYTHONPATH)") from exc
-    bad = sorted(k for k, v in found.items() if v != here)
-    if bad:
-        raise RotorlibError(f"atlas: the rotorlib source on {', '.join(bad)} ({found[bad[0]][:12]}) differs from "
-                            f"the client's ({here[:12]}, {Path(__file__).parent}): allowed: a scheduler and workers "
-                            "that import the same rotorlib as the client (install it there, or set PYTHONPATH)")
-
-
-@contextlib.contextmanager
-def _connect(scheduler: Any, n_workers: int | None) -> Iterator[Any]:
-    """A ``distributed.Client`` for ``scheduler``; what this opens, it closes."""
-    from distributed import Client
-
-    if isinstance(scheduler, Client):
-        yield scheduler
-        return
-    if not isinstance(scheduler, str):
-        raise InputError(f"Study.run: scheduler = {scheduler!r}: allowed: None, 'local', 'synchronous', an "
-                         "address 'tcp://host:port' or a distributed.Client")
-    if scheduler == "local":
-        with local_cluster(n_workers) as cluster, Client(cluster, set_as_default=False) as client:
-            yield client
-        return
-    try:  # waits up to the Dask setting distributed.comm.timeouts.connect (30 s unless configured)
-        client = Client(scheduler, set_as_default=False)
-    except (OSError, TimeoutError) as exc:
-        raise RotorlibError(f"atlas: cannot reach the Dask scheduler at {scheduler!r} ({exc}): allowed: the "
-                            f"address of a running scheduler (argument or ${ENV_SCHEDULER})") from exc
-    with client:
-        yield client
-
-
-def _wait_for_workers(client: Any, timeout_s: float) -> None:
-    """Refuse a cluster that has no worker after ``timeout_s`` seconds (its tasks would wait for one forever)."""
-    try:
-        client.wait_for_workers(1, timeout=timeout_s)
-    except TimeoutError:
-        address = client.scheduler.address
-        raise RotorlibError(f"atlas: the Dask cluster at {address} has no worker after {timeout_s:g} s: allowed: a "
-                            f"cluster with workers (start them with: dask worker {address} --nworkers N --nthreads "
-                            "1), or a longer Study.run(worker_timeout_s=...)") from None
 
 
 # --------------------------------------------------------------------------------------------------------------

@@ -40,6 +40,7 @@ from .description import Rotor, rotor_from_plain
 from .errors import InputError
 from .parameters import parameter as _parameter
 from .periodic import periodic_orbit
+from .settings import PROTOCOL
 
 __all__ = ["BranchAtlas", "BranchLine", "branch_atlas"]
 
@@ -149,7 +150,7 @@ def branch_atlas(
     speeds_rpm: tuple[float, float] = (600.0, 15000.0),
     *,
     model: str = "lmm",
-    steps_per_rev: int = 128,
+    steps_per_rev: int = PROTOCOL.steps_per_rev,
     step: float = 100.0,
     max_points: int = 2000,
     film: int = 0,

@@ -43,8 +43,8 @@ import numpy as np
 from . import paths
 from .errors import CacheWarning, InputError
 
-__all__ = ["atomic_save_npz", "atomic_write_bytes", "cache_path", "enabled", "input_key", "memoize", "read_entry",
-           "source_hash", "source_key", "source_modules", "write_entry"]
+__all__ = ["atomic_save_npz", "atomic_write", "atomic_write_bytes", "cache_path", "enabled", "input_key", "memoize",
+           "read_entry", "source_hash", "source_key", "source_modules", "write_entry"]
 
 T = TypeVar("T")
 
@@ -315,32 +315,45 @@ def write_entry(path: Path | None, write: Callable[[Path], None], folder: Path |
     return True
 
 
-def atomic_save_npz(path: Path, **arrays: Any) -> None:
-    """Write an ``.npz`` so that ``path`` is either absent (or its old content) or complete."""
+def atomic_write(path: str | Path, write: Callable[[str], None]) -> Path:
+    """Write a file so that ``path`` is either absent (or its old content) or complete (folder created).
+
+    ``write(tmp)`` writes the content to ``tmp``, a temporary file beside ``path``, which then replaces ``path``
+    (:func:`os.replace`); if anything fails, the temporary file is removed and ``path`` left as it was.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     p = atomic_write(Path(d) / "a.txt", lambda tmp: Path(tmp).write_text("done"))
+    ...     p.read_text(), sorted(x.name for x in Path(d).iterdir())
+    ('done', ['a.txt'])
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.stem + ".", suffix=".tmp")
+    os.close(fd)
     try:
-        with os.fdopen(fd, "wb") as fh:
-            np.savez(fh, **arrays)
+        write(tmp)
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+    return path
+
+
+def atomic_save_npz(path: Path, **arrays: Any) -> None:
+    """Write an ``.npz`` so that ``path`` is either absent (or its old content) or complete."""
+    def write(tmp: str) -> None:
+        with open(tmp, "wb") as fh:  # a file, not a name: np.savez would append ".npz" to the name
+            np.savez(fh, **arrays)
+
+    atomic_write(path, write)
 
 
 def atomic_write_bytes(path: Path, data: bytes) -> None:
     """Write ``data`` so that ``path`` is either absent (or its old content) or complete (folder created)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.stem + ".", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    atomic_write(path, lambda tmp: Path(tmp).write_bytes(data))
 
 
 def _memo_bytes(key: str, result: Any) -> bytes:

@@ -23,7 +23,9 @@ from .cache import memoize
 from .description import Rotor
 from .errors import InputError
 from .regimes import Regime
+from .settings import PROTOCOL
 from .sweeps import sweep
+from .units import rpm_to_hz
 
 __all__ = ["StepStudy", "step_study"]
 
@@ -67,7 +69,7 @@ class StepStudy:
     @property
     def resolution_hz(self) -> np.ndarray:
         """Bin spacing of each speed's spectrum, ``fr / revolutions`` (Hz): what a frequency can be told apart by."""
-        return self.speeds_rpm / 60.0 / self.revolutions
+        return rpm_to_hz(self.speeds_rpm) / self.revolutions
 
     def _check(self, steps: int) -> None:
         if steps not in self.peak_to_peak:
@@ -190,8 +192,8 @@ def step_study(
     *,
     model: str = "lmm",
     loading: int | None = None,
-    revolutions: int = 100,
-    discard: int = 200,
+    revolutions: int = PROTOCOL.revolutions,
+    discard: int = PROTOCOL.discard,
     node: int | None = None,
     cache: bool = False,
 ) -> StepStudy:

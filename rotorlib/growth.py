@@ -30,6 +30,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from . import checks
 from .cache import memoize
 from .errors import InputError
 from .regimes import Regime
@@ -48,20 +49,6 @@ fn1 is 0.22 on the rig, with the clearance at 0.8 times its value, 4,600 rev/min
 flagged.)"""
 
 _NOISE = 1e-6  # relative spread of Poincaré points that is rounding noise, not motion (decay_ratio)
-
-
-def _speeds(speeds_rpm, where: str) -> np.ndarray:
-    try:
-        s = np.asarray(speeds_rpm, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError(f"{where}: speeds_rpm is not an array of numbers: allowed: speeds in rev/min") from None
-    if s.ndim != 1 or s.size == 0 or not np.all(np.isfinite(s)):
-        raise InputError(f"{where}: speeds_rpm of shape {s.shape}: allowed: a non-empty 1-D array of finite speeds")
-    if s.size > 1 and np.any(np.diff(s) <= 0):
-        i = int(np.argmax(np.diff(s) <= 0))
-        raise InputError(f"{where}: speeds_rpm[{i + 1}] = {s[i + 1]:g} <= speeds_rpm[{i}] = {s[i]:g}: "
-                         "allowed: strictly increasing speeds")
-    return s
 
 
 def _category(c, where: str, i: int) -> str | None:
@@ -167,20 +154,7 @@ def growth_rates(sweep: Sweep, node: int | None = None, *, band_hz=None, tail: f
         out = np.full(len(sweep.speeds_rpm), np.nan)
         level = floor * sweep.clearance_at(n)
         if bands is not None:
-            half = (R - 1 - first) // 2  # revolutions per half of the tail
-            if half < 4:
-                raise InputError(f"{where}: {R} recorded revolutions and tail = {tail}: allowed: a tail of at least 9 "
-                                 "revolutions with band_hz (two halves of 4 or more)")
-            xy = np.stack([x[:, : R * N], y[:, : R * N]], axis=1)  # (speeds, 2, samples)
-            with np.errstate(invalid="ignore"):
-                d = xy[:, :, N:] - xy[:, :, :-N]  # departure from period-1 motion
-            a0 = first * N
-            parts = [d[:, :, a0 : a0 + half * N], d[:, :, a0 + half * N : a0 + 2 * half * N]]
-            for i, speed in enumerate(sweep.speeds_rpm):
-                if bands[i] is None or not sweep.ok[i] or not all(np.isfinite(p[i]).all() for p in parts):
-                    continue
-                out[i] = _halves_rate(parts[0][i], parts[1][i], N * speed / 60, bands[i], half * 60.0 / speed, level)
-            return out
+            return _band_rates(sweep, x, y, first, bands, level, f"{where}: {R} recorded revolutions and tail = {tail}")
         for i, speed in enumerate(sweep.speeds_rpm):
             if not sweep.ok[i]:
                 continue
@@ -196,6 +170,28 @@ def growth_rates(sweep: Sweep, node: int | None = None, *, band_hz=None, tail: f
     key = {**sweep.memo_inputs(), "node": n, "tail": tail, "floor": floor,
            "band_hz": None if bands is None else [None if b is None else list(b) for b in bands]}
     return memoize("growth_rates", key, compute, depends=__name__, cache=cache and sweep.stored)
+
+
+def _band_rates(sweep: Sweep, x: np.ndarray, y: np.ndarray, first: int, bands: list[tuple[float, float] | None],
+                level: float, what: str) -> np.ndarray:
+    """:func:`growth_rates` with ``band_hz``: per speed, the rate of the strongest line in its band between the two
+    halves of the departure's tail from revolution ``first`` (NaN: no band, a failed speed, or below ``level``)."""
+    N = sweep.steps_per_rev
+    R = x.shape[1] // N
+    out = np.full(len(sweep.speeds_rpm), np.nan)
+    half = (R - 1 - first) // 2  # revolutions per half of the tail
+    if half < 4:
+        raise InputError(f"{what}: allowed: a tail of at least 9 revolutions with band_hz (two halves of 4 or more)")
+    xy = np.stack([x[:, : R * N], y[:, : R * N]], axis=1)  # (speeds, 2, samples)
+    with np.errstate(invalid="ignore"):
+        d = xy[:, :, N:] - xy[:, :, :-N]  # departure from period-1 motion
+    a0 = first * N
+    parts = [d[:, :, a0 : a0 + half * N], d[:, :, a0 + half * N : a0 + 2 * half * N]]
+    for i, speed in enumerate(sweep.speeds_rpm):
+        if bands[i] is None or not sweep.ok[i] or not all(np.isfinite(p[i]).all() for p in parts):
+            continue
+        out[i] = _halves_rate(parts[0][i], parts[1][i], N * speed / 60, bands[i], half * 60.0 / speed, level)
+    return out
 
 
 def _halves_rate(first: np.ndarray, second: np.ndarray, fs_hz: float, band_hz: tuple[float, float],
@@ -422,12 +418,11 @@ def crossings(speeds_rpm: Sequence[float] | np.ndarray, values: Sequence[float] 
     [6750.0]
     """
     where = "crossings"
-    s = _speeds(speeds_rpm, where)
+    s = checks.speeds(speeds_rpm, where, zero=True, increasing=True)
     v = np.asarray(values, dtype=float)
     if v.shape != s.shape:
         raise InputError(f"{where}: {v.size} values for {s.size} speeds: allowed: one per speed")
-    if direction not in ("up", "down", "both"):
-        raise InputError(f"{where}: direction = {direction!r}: allowed: 'up', 'down' or 'both'")
+    checks.choice(direction, ("up", "down", "both"), where, "direction")
     keep = np.isfinite(v)
     s, v = s[keep], v[keep]
     out = []

@@ -14,7 +14,7 @@ import math
 import re
 import tomllib
 import warnings
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -241,24 +241,12 @@ def _build(data: Mapping[str, Any], where: str, source: str) -> tuple[Rotor, lis
     at = _Stations(ck, data, _sections(ck, data["sections"]))
     points = _points(ck, data, at)
     bearings, journals, bearing_keys, journal_keys = _bearings(ck, data, at)
-    unbalances = []
-    unbalance_at: dict[int, str] = {}
-    for i, u in enumerate(data.get("unbalance", []), 1):
-        key = f"unbalance[{i}]"
-        t = ck.table("unbalance", u, key)
-        node = at.node(key, t)
-        at.once(unbalance_at, key, t, node, "unbalance", "add the unbalances at a station as vectors into one")
-        unbalances.append(Unbalance(node, t["me"], t.get("phase_deg", 0.0)))
-
+    unbalances = [Unbalance(node, t["me"], t.get("phase_deg", 0.0)) for _, t, node in at.entries(
+        data, "unbalance", "unbalance", "add the unbalances at a station as vectors into one")]
     loads = []
-    load_at: dict[int, str] = {}
-    for i, ld in enumerate(data.get("loads", []), 1):
-        key = f"loads[{i}]"
-        t = ck.table("loads", ld, key)
-        node = at.node(key, t)
+    for key, t, node in at.entries(data, "loads", "load", "add the loads at a station into one"):
         if "fx" not in t and "fy" not in t:
             raise ck.fail(f"{key}.fy", _MISSING, "a force in N (give fx, fy or both; a load of neither is none)")
-        at.once(load_at, key, t, node, "load", "add the loads at a station into one")
         loads.append(StaticLoad(node, t.get("fx", 0.0), t.get("fy", 0.0), t.get("label", "")))
 
     damping = _damping(ck, data, journals, journal_keys) if "damping" in data else None
@@ -380,15 +368,23 @@ class _Stations:
         seen[node] = key
 
 
+    def entries(self, data: Mapping[str, Any], table: str, what: str, hint: str
+                ) -> Iterator[tuple[str, dict[str, Any], int]]:
+        """Each entry of the array of tables ``table``, checked against its schema, with its key and node; a second
+        entry at a station is refused (``what``: the kind of entry, ``hint``: what to do instead)."""
+        seen: dict[int, str] = {}
+        for i, e in enumerate(data.get(table, []), 1):
+            key = f"{table}[{i}]"
+            t = self.ck.table(table, e, key)
+            node = self.node(key, t)
+            self.once(seen, key, t, node, what, hint)
+            yield key, t, node
+
 def _points(ck: _Checker, data: Mapping[str, Any], at: _Stations) -> list[Point]:
     """The checked points: mass and inertias as given, or those of a disc from its geometry."""
     points = []
-    point_at: dict[int, str] = {}
-    for i, p in enumerate(data.get("points", []), 1):
-        key = f"points[{i}]"
-        t = ck.table("points", p, key)
-        node = at.node(key, t)
-        at.once(point_at, key, t, node, "point", "give the mass and inertias of everything at a station in one entry")
+    for key, t, node in at.entries(data, "points", "point",
+                                   "give the mass and inertias of everything at a station in one entry"):
         given = {k for k in ("mass", "Jd", "Jp") if k in t}
         geom = {k for k in ("outer_diameter", "inner_diameter", "width", "density") if k in t}
         if given and geom:

@@ -21,15 +21,17 @@ linear bearings tabulated against speed at that speed), loads ``static_force()``
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from . import checks
 from .bearings import film_model
-from .description import Rotor
+from .description import JournalBearing, Rotor
 from .errors import ContactError, InputError
 from .model import LinearModel, build_model
+from .units import rpm_to_rad_s
 
 __all__ = ["StaticEquilibrium", "equilibrium_locus", "static_equilibrium"]
 
@@ -153,6 +155,35 @@ def _film_model(rotor: Rotor | LinearModel, model: str, where: str, why: str) ->
     return m
 
 
+def _newton(residual: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]], z: np.ndarray,
+            films: Sequence[JournalBearing], speed_rpm: float, limit: float, name: str) -> tuple[np.ndarray, int]:
+    """Newton's iteration on every film's dimensionless position from ``z``, each step halved until every journal
+    stays inside its clearance; returns the solution and the iterations taken (a ContactError where a film is
+    driven against the wall, an InputError where it does not converge otherwise)."""
+    def inside(zz: np.ndarray) -> bool:
+        return bool(np.all(np.hypot(zz[0::2], zz[1::2]) < 1))
+
+    it = 0
+    for it in range(1, 51):  # noqa: B007 - the count is reported
+        R, D = residual(z)
+        step = np.linalg.solve(D, R)
+        lam = 1.0
+        while not inside(z - lam * step) and lam > 1e-8:
+            lam /= 2
+        z = z - lam * step
+        if np.max(np.abs(lam * step)) < 1e-14:
+            break
+    else:
+        e = np.hypot(z[0::2], z[1::2])
+        k = int(np.argmax(e))
+        if e[k] > min(limit, 1 - 1e-6):  # driven against the wall: the film cannot carry its load
+            raise ContactError(float(e[k]), speed_rpm, clearance_m=films[k].clearance, node=films[k].node,
+                               limit=limit)
+        raise InputError(f"{name}: static equilibrium at {speed_rpm} rev/min did not converge "
+                         f"(residual {np.abs(residual(z)[0]).max():.3g} N)")
+    return z, it
+
+
 def static_equilibrium(rotor: Rotor | LinearModel, speed_rpm: float, model: str = "lmm", *,
                        contact_eccentricity: float = 1.0) -> StaticEquilibrium:
     """Static equilibrium of the rotor at a speed: every oil film at once, under gravity and the static loads.
@@ -203,7 +234,7 @@ def static_equilibrium(rotor: Rotor | LinearModel, speed_rpm: float, model: str 
         e2 = np.zeros((0, 2))
         return StaticEquilibrium(float(speed_rpm), q, (), (), e2, np.zeros(0), np.zeros(0), e2, np.zeros(0), 0)
     nf = len(films)
-    omega = speed_rpm * np.pi / 30
+    omega = rpm_to_rad_s(speed_rpm)
     fm = [film_model(j.model) for j in films]
     cl = np.array([j.clearance for j in films])
     sig = np.array([f.scale(j, omega) for f, j in zip(fm, films, strict=True)])
@@ -231,27 +262,7 @@ def static_equilibrium(rotor: Rotor | LinearModel, speed_rpm: float, model: str 
             D[s, s] -= sig[k] * Jk[:, :2]
         return R, D
 
-    def inside(zz: np.ndarray) -> bool:
-        return bool(np.all(np.hypot(zz[0::2], zz[1::2]) < 1))
-
-    it = 0
-    for it in range(1, 51):  # noqa: B007 - the count is reported
-        R, D = residual(z)
-        step = np.linalg.solve(D, R)
-        lam = 1.0
-        while not inside(z - lam * step) and lam > 1e-8:
-            lam /= 2
-        z = z - lam * step
-        if np.max(np.abs(lam * step)) < 1e-14:
-            break
-    else:
-        e = np.hypot(z[0::2], z[1::2])
-        k = int(np.argmax(e))
-        if e[k] > min(limit, 1 - 1e-6):  # driven against the wall: the film cannot carry its load
-            raise ContactError(float(e[k]), speed_rpm, clearance_m=films[k].clearance, node=films[k].node,
-                               limit=limit)
-        raise InputError(f"{m.rotor.name}: static equilibrium at {speed_rpm} rev/min did not converge "
-                         f"(residual {np.abs(residual(z)[0]).max():.3g} N)")
+    z, it = _newton(residual, z, films, speed_rpm, limit, m.rotor.name)
     zz = z.reshape(nf, 2)
     e = np.hypot(zz[:, 0], zz[:, 1])
     for k, j in enumerate(films):

@@ -35,7 +35,7 @@ import pytest
 import xarray as xr
 
 import rotorlib as rl
-from rotorlib import atlas, cache
+from rotorlib import atlas, atlas_cluster, cache
 from rotorlib.atlas import Study, category_names, onsets, regime_table
 from rotorlib.description import rotor_from_plain
 from rotorlib.errors import CacheWarning, InputError, RotorlibError
@@ -52,7 +52,7 @@ REPO = Path(rl.__file__).resolve().parents[1]
 
 @pytest.fixture(scope="module")
 def cluster():
-    cl = atlas.local_cluster(2)
+    cl = atlas_cluster.local_cluster(2)
     yield cl
     cl.close()
 
@@ -125,7 +125,7 @@ def test_grid_axes_chunks_and_keys(rig, tmp_path):
 @pytest.mark.parametrize("kwargs, match", [
     ({"speeds_rpm": [2000.0, 1000.0]}, "strictly increasing"),
     ({"speeds_rpm": [0.0, 1000.0]}, "strictly increasing"),
-    ({"revolutions": 15}, r"revolutions = 15: allowed: a whole number >= 16"),
+    ({"revolutions": 15}, r"revolutions = 15: allowed: an integer >= 16"),
     ({"contact_eccentricity": 1.5}, "contact_eccentricity = 1.5"),
     ({"phase_deg": [0.0, 0.0]}, "distinct values"),
     ({"me": [0.0, -1e-4]}, r"me holds -0.0001: allowed: finite numbers >= 0"),
@@ -213,7 +213,7 @@ def test_jeffcott_atlas_categories_are_its_modes_names(tmp_path):
 
 # ------------------------------------------------------------------------------ the 2-worker local cluster
 def test_local_cluster_atlas_matches_direct_sweeps_and_loading_conditions(rig, tmp_path, monkeypatch):
-    monkeypatch.delenv(atlas.ENV_SCHEDULER, raising=False)
+    monkeypatch.delenv(atlas_cluster.ENV_SCHEDULER, raising=False)
     study = Study(rig, SPEEDS, phase_deg=[0.0, 180.0], me=ME, **TINY, chunk_speeds=2, folder=tmp_path)
     assert len(study.chunks) == 4  # 2 phases x speed slices [2000, 3000] and [5000]
     env_before = dict(os.environ)
@@ -229,11 +229,11 @@ def test_local_cluster_atlas_matches_direct_sweeps_and_loading_conditions(rig, t
         assert Path(worker["rotorlib"]) == REPO / "rotorlib"
     ds = study.dataset()
     assert ds.attrs["complete"] == 1 and (ds.status.values == 0).all()
-    for phase, condition in ((0.0, 1), (180.0, 2)):
+    for phase, loading in ((0.0, 1), (180.0, 2)):
         line = ds.sel(phase_deg=phase)
         _assert_line_matches(line, _direct(rig, phase))
         # the edges are the paper's loading conditions: the tables of notebooks 05 and 06
-        lc = sweep(rig, SPEEDS, loading=condition, **TINY, cache=False, progress=False)
+        lc = sweep(rig, SPEEDS, loading=loading, **TINY, cache=False, progress=False)
         assert regime_table(ds, phase_deg=phase) == lc.regime_table()
         # and their onsets are the sweep's landmarks (its regimes: no failed speed here)
         assert atlas._line_categories(line) == [r.category for r in lc.regimes()]
@@ -268,7 +268,7 @@ def test_a_script_importing_rotorlib_at_its_top_runs_on_the_local_cluster(tmp_pa
             with np.load(study.chunk_path(study.chunks[0])) as z:
                 print(json.dumps(json.loads(str(z["meta"]))["worker"]))
     """))
-    env = {k: v for k, v in os.environ.items() if k not in ("NUMBA_NUM_THREADS", atlas.ENV_SCHEDULER)}
+    env = {k: v for k, v in os.environ.items() if k not in ("NUMBA_NUM_THREADS", atlas_cluster.ENV_SCHEDULER)}
     env.update(PYTHONPATH=str(REPO), NUMBA_CACHE_DIR=str(tmp_path / "numba-cache"))
     proc = subprocess.run([sys.executable, str(script), str(tmp_path / "study")], env=env, cwd=REPO,
                           capture_output=True, text=True, timeout=300)
@@ -284,7 +284,7 @@ def test_numba_pool_already_running_keeps_compiling(monkeypatch):
 
     pool = numba.get_num_threads() and numba.config.NUMBA_NUM_THREADS  # get_num_threads() starts the pool
     monkeypatch.setenv("NUMBA_NUM_THREADS", str(pool + 1))
-    atlas._numba_follows_environment()
+    atlas_cluster.numba_follows_environment()
     assert os.environ["NUMBA_NUM_THREADS"] == str(pool) and numba.config.NUMBA_NUM_THREADS == pool
     assert numba.njit(lambda x: x + 1)(1) == 2  # a new compilation
 
@@ -305,7 +305,7 @@ def test_killed_study_resumes_computing_only_the_missing_chunks(rig, tmp_path, c
         if __name__ == "__main__":  # the scheduler comes from the environment
             Study(rl.load_rotor("data/rig.toml"), {SPEEDS!r}, **json.loads({json.dumps(args)!r})).run(on_chunk=stop)
     """)
-    env = {**os.environ, "PYTHONPATH": str(REPO), atlas.ENV_SCHEDULER: cluster.scheduler_address}
+    env = {**os.environ, "PYTHONPATH": str(REPO), atlas_cluster.ENV_SCHEDULER: cluster.scheduler_address}
     proc = subprocess.run([sys.executable, "-c", script], env=env, cwd=REPO, capture_output=True, text=True,
                           timeout=300)
     assert proc.returncode == -signal.SIGKILL, proc.stderr
@@ -381,10 +381,10 @@ def test_failed_points_carry_their_status_message_and_table_rows(rig, tmp_path):
 def test_environment_variable_chooses_the_scheduler(rig, tmp_path, monkeypatch):
     import dask
 
-    monkeypatch.setenv(atlas.ENV_SCHEDULER, "synchronous")
+    monkeypatch.setenv(atlas_cluster.ENV_SCHEDULER, "synchronous")
     study = Study(rig, SPEEDS[:1], phase_deg=0.0, **TINY, folder=tmp_path)
     assert study.run().scheduler == "synchronous"
-    monkeypatch.setenv(atlas.ENV_SCHEDULER, "tcp://127.0.0.1:9")  # nothing listens on the discard port
+    monkeypatch.setenv(atlas_cluster.ENV_SCHEDULER, "tcp://127.0.0.1:9")  # nothing listens on the discard port
     with dask.config.set({"distributed.comm.timeouts.connect": "1s"}), \
             pytest.raises(RotorlibError, match=r"cannot reach the Dask scheduler at 'tcp://127\.0\.0\.1:9'"):
         Study(rig, SPEEDS[1:2], phase_deg=0.0, **TINY, folder=tmp_path / "other").run()
@@ -556,7 +556,7 @@ def test_folder_holds_one_study_and_workers_run_the_same_code(rig, tmp_path):
             return {"tcp://a:1": f(), "tcp://b:1": "0" * 64}
 
     with pytest.raises(RotorlibError, match=r"source on tcp://b:1 \(000000000000\) differs from the client's"):
-        atlas._check_cluster(Cluster())
+        atlas_cluster.check_cluster(Cluster())
 
 
 # ------------------------------------------------------------------------------ onsets along the lines
@@ -587,10 +587,10 @@ def _line(cats, speeds=None):
 
 
 def test_onsets_of_lines_shaped_like_the_loading_conditions():
-    # Table 5, condition 1: synchronous, whirl 2730-3250, synchronous to 4720, whip to the end ("other" is not)
+    # Table 5, loading condition 1: synchronous, whirl 2730-3250, synchronous to 4720, whip to the end ("other" is not)
     assert _line([S, S, F1, F1, S, S, S, S, S, S, S, O, F1, F1, F1, F1, F1], np.arange(2400, 5601, 200)) == (
         2800.0, 3000.0, 3200.0, 4400.0, 4800.0, 5600.0, None, 7, 0, 0)
-    # condition 2: whirl with a synchronous island, a long synchronous range, fn1 whip, then fn2 and both;
+    # loading condition 2: whirl with a synchronous island, a long synchronous range, fn1 whip, then fn2 and both;
     # fn1+fn2 counts for both modes
     assert _line([S, S, F1, S, B, S, S, S, S, F1, F2, B, F1]) == (
         3000.0, 5000.0, 6000.0, 9000.0, 10000.0, 10000.0, 11000.0, 5, 3, 0)

@@ -24,14 +24,8 @@ import pytest
 
 from rotorlib import integrate
 from rotorlib.errors import InputError
-from rotorlib.explorer import (
-    CASCADE_SPEEDS,
-    ExplorerFigure,
-    ExplorerSettings,
-    compute_cascade,
-    compute_state,
-    explorer_figure,
-)
+from rotorlib.explorer import CASCADE_SPEEDS, ExplorerSettings, compute_cascade, compute_state
+from rotorlib.explorer_view import ExplorerFigure, explorer_figure
 from rotorlib.regimes import classify
 from rotorlib.signal import amplitude_spectrum, named_components
 from rotorlib.sweeps import loading_condition, mode_references, reference_frequencies, sweep
@@ -236,7 +230,7 @@ def test_failed_state_shows_the_message_not_a_blank_plot(rig, lc2_cascade):
 @pytest.fixture
 def explorer(rig):
     pytest.importorskip("ipywidgets")
-    from rotorlib.explorer import Explorer
+    from rotorlib.explorer_view import Explorer
 
     return Explorer(rig, 3000.0, cascade_speeds=GRID, cache=False, **RUN)
 
@@ -280,7 +274,7 @@ def test_explorer_recomputes_the_cascade_on_configuration_changes_only(explorer)
 
 def test_explorer_shows_a_failed_speed_as_its_message(rig):
     pytest.importorskip("ipywidgets")
-    from rotorlib.explorer import Explorer
+    from rotorlib.explorer_view import Explorer
 
     # 42 times the paper's unbalance: contact at the first critical speed only (test_contact_comes_back_as_...)
     heavy = rig.with_unbalance((5e-3, 5e-3), (0.0, 0.0))
@@ -323,7 +317,7 @@ def test_jeffcott_settings_are_its_parameters(jeffcott):
 
 def test_jeffcott_explorer_has_sliders_from_its_description(jeffcott):
     pytest.importorskip("ipywidgets")
-    from rotorlib.explorer import Explorer
+    from rotorlib.explorer_view import Explorer
 
     # built without integrating: until two films integrate the states carry the library's message
     e = Explorer(jeffcott, cascade_speeds=[2000.0, 3000.0], cache=False, **RUN)
@@ -347,7 +341,7 @@ def test_jeffcott_explorer_has_sliders_from_its_description(jeffcott):
     notes = [c.value for c in e.widget.children[0].children[1].children if isinstance(getattr(c, "value", 0), str)]
     assert any("Unbalance as a multiple of each one's described magnitude." in n for n in notes)
     # no loading-condition buttons: those are the paper's two discs
-    assert all(getattr(c, "description", "") not in ("loading 1: phase 0", "loading 2: phase 180")
+    assert all(getattr(c, "description", "") not in ("LC1: phase 0", "LC2: phase 180")
                for box in e.widget.children[0].children for c in box.children)
     # a film's slider changes that film only, and is a new configuration
     n = e.cascade_computations
@@ -370,7 +364,7 @@ def test_jeffcott_explorer_has_sliders_from_its_description(jeffcott):
 
 def test_a_rotor_without_unbalance_has_speed_and_film_sliders(rig):
     pytest.importorskip("ipywidgets")
-    from rotorlib.explorer import Explorer
+    from rotorlib.explorer_view import Explorer
 
     e = Explorer(rig.replace(unbalances=()), 3000.0, cascade_speeds=GRID[:1], cache=False, **RUN)
     assert list(e.sliders) == ["speed", "clearance", "viscosity"] and e.film_choice is None
