@@ -67,7 +67,14 @@ from typing import Any
 import numpy as np
 
 from . import checks, paths
-from .atlas_cluster import ENV_SCHEDULER, check_cluster, connect, numba_follows_environment, wait_for_workers
+from .atlas_cluster import (
+    ENV_SCHEDULER,
+    WORKER_TIMEOUT_S,
+    check_cluster,
+    connect,
+    numba_follows_environment,
+    wait_for_workers,
+)
 from .atlas_dataset import FEATURE_SEP, KIND_CODES, STATUS_NOT_COMPUTED, gather, labelled
 from .atlas_grid import Chunk, cut, resolve
 from .cache import (
@@ -95,9 +102,6 @@ __all__ = ["RunReport", "Study", "category_names", "onsets", "regime_table"]
 # Speeds per chunk when not given: sweep's own batch size; small enough for load balance and fine-grained resume,
 # large enough that the per-task cost (model, static equilibria, reference modes, scheduling) stays below 2 %.
 CHUNK_SPEEDS = 24
-# Seconds Study.run waits for a cluster's first worker before refusing it (workers of a local cluster start in a
-# few seconds; remote ones that are started by hand may need the argument raised)
-WORKER_TIMEOUT_S = 30.0
 
 # the keyword parameters of Study (rotorlib.parameters aliases), in dataset order before those of `axes`
 _KEYWORDS = ("phase_deg", "me", "clearance", "viscosity")

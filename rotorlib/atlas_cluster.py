@@ -31,6 +31,9 @@ from .errors import InputError, RotorlibError
 __all__ = ["ENV_SCHEDULER", "local_cluster"]
 
 ENV_SCHEDULER = "ROTORLIB_DASK_SCHEDULER"
+# Seconds Study.run (and branch_atlas) waits for a cluster's first worker before refusing it (workers of a local
+# cluster start in a few seconds; remote ones that are started by hand may need the argument raised)
+WORKER_TIMEOUT_S = 30.0
 
 
 def numba_follows_environment() -> None:

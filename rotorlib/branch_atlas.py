@@ -26,13 +26,13 @@ from typing import Any
 import numpy as np
 
 from . import checks
-from .atlas import (
+from .atlas_cluster import (
     ENV_SCHEDULER,
     WORKER_TIMEOUT_S,
-    _check_cluster,
-    _connect,
-    _numba_follows_environment,
-    _wait_for_workers,
+    check_cluster,
+    connect,
+    numba_follows_environment,
+    wait_for_workers,
 )
 from .cache import memo_lookup, memo_store
 from .continuation import continue_branch
@@ -51,7 +51,7 @@ def _run_branch(spec: dict[str, Any]) -> dict[str, Any]:
     """One continuation (plain data in, plain data out); the shooting runs on one numba thread by itself."""
     import warnings
 
-    _numba_follows_environment()  # before the shooting first asks for numba's thread pool
+    numba_follows_environment()  # before the shooting first asks for numba's thread pool
     t0 = time.perf_counter()
     rotor = rotor_from_plain(spec["rotor"])
     p = _parameter(rotor, spec["parameter"], "branch_atlas")
@@ -222,9 +222,9 @@ def branch_atlas(
     elif scheduler == "synchronous":
         computed = [_run_branch(s) for s in todo]
     else:
-        with _connect(scheduler, n_workers) as client:
-            _wait_for_workers(client, WORKER_TIMEOUT_S)
-            _check_cluster(client)
+        with connect(scheduler, n_workers) as client:
+            wait_for_workers(client, WORKER_TIMEOUT_S)
+            check_cluster(client)
             computed = client.gather(client.map(_run_branch, todo, pure=False))
     new = iter(computed)
     results = []

@@ -213,7 +213,7 @@ def test_keys_cover_the_numerics_they_depend_on_and_not_the_plots():
                       ("rotorlib.growth", {"growth", "sweeps"})):
         mods = set(cache.source_modules(root))
         assert numerics | own <= mods, (root, sorted(numerics | own - mods))
-        assert not {m for m in mods if m.startswith("plots") or m == "explorer"}, root
+        assert not {m for m in mods if m.startswith("plots") or m in ("explorer", "explorer_view")}, root
     assert {"bearings.short", "modal", "statics", "stability"} <= set(cache.source_modules("rotorlib.stability"))
     assert "newmark" not in cache.source_modules("rotorlib.stability")  # the linear analysis does not integrate
     # the keys in use are those: a sweep's inputs hold the key of its module's code
