@@ -67,14 +67,7 @@ from typing import Any
 import numpy as np
 
 from . import checks, paths
-from .atlas_cluster import (
-    ENV_SCHEDULER,
-    WORKER_TIMEOUT_S,
-    check_cluster,
-    connect,
-    numba_follows_environment,
-    wait_for_workers,
-)
+from .atlas_cluster import WORKER_TIMEOUT_S, connect, default_scheduler, numba_follows_environment
 from .atlas_dataset import FEATURE_SEP, KIND_CODES, STATUS_NOT_COMPUTED, gather, labelled
 from .atlas_grid import Chunk, cut, resolve
 from .cache import (
@@ -482,8 +475,7 @@ class Study:
         todo = self.missing()
         skipped = [c.key for c in self.chunks if c not in todo]
         token = uuid.uuid4().hex[:8]
-        if scheduler is None:
-            scheduler = os.environ.get(ENV_SCHEDULER) or "local"
+        scheduler = default_scheduler(scheduler)
         label = scheduler if isinstance(scheduler, str) else \
             str(getattr(getattr(scheduler, "scheduler", None), "address", scheduler))  # a Client: its address
         if not todo:
@@ -514,11 +506,9 @@ class Study:
                 for c in todo:
                     done(_run_chunk(self._specs[c.key]))
             else:
-                with connect(scheduler, n_workers) as client:
+                with connect(scheduler, n_workers, worker_timeout_s) as client:
                     from distributed import as_completed
 
-                    wait_for_workers(client, worker_timeout_s)
-                    check_cluster(client)
                     t0 = time.perf_counter()
                     futures = [client.submit(_run_chunk, self._specs[c.key], key=f"atlas-{c.key[:16]}-{token}",
                                              pure=False) for c in todo]

@@ -114,7 +114,7 @@ def check_cluster(client: Any) -> None:
 
 
 @contextlib.contextmanager
-def connect(scheduler: Any, n_workers: int | None) -> Iterator[Any]:
+def _client(scheduler: Any, n_workers: int | None) -> Iterator[Any]:
     """A ``distributed.Client`` for ``scheduler``; what this opens, it closes."""
     from distributed import Client
 
@@ -134,6 +134,22 @@ def connect(scheduler: Any, n_workers: int | None) -> Iterator[Any]:
         raise RotorlibError(f"atlas: cannot reach the Dask scheduler at {scheduler!r} ({exc}): allowed: the "
                             f"address of a running scheduler (argument or ${ENV_SCHEDULER})") from exc
     with client:
+        yield client
+
+
+def default_scheduler(scheduler: Any) -> Any:
+    """``scheduler``, or if None the one ``$ROTORLIB_DASK_SCHEDULER`` names, else ``"local"``."""
+    return scheduler if scheduler is not None else os.environ.get(ENV_SCHEDULER) or "local"
+
+
+@contextlib.contextmanager
+def connect(scheduler: Any, n_workers: int | None, timeout_s: float = WORKER_TIMEOUT_S) -> Iterator[Any]:
+    """A ``distributed.Client`` for ``scheduler`` (a local cluster of ``n_workers``, an address or a client) that
+    has a worker within ``timeout_s`` seconds and whose scheduler and workers run this rotorlib
+    (:func:`wait_for_workers`, :func:`check_cluster`); what this opens, it closes."""
+    with _client(scheduler, n_workers) as client:
+        wait_for_workers(client, timeout_s)
+        check_cluster(client)
         yield client
 
 

@@ -26,14 +26,7 @@ from typing import Any
 import numpy as np
 
 from . import checks
-from .atlas_cluster import (
-    ENV_SCHEDULER,
-    WORKER_TIMEOUT_S,
-    check_cluster,
-    connect,
-    numba_follows_environment,
-    wait_for_workers,
-)
+from .atlas_cluster import connect, default_scheduler, numba_follows_environment
 from .cache import memo_lookup, memo_store
 from .continuation import continue_branch
 from .description import Rotor, rotor_from_plain
@@ -215,16 +208,13 @@ def branch_atlas(
     # is not the client's)
     found = [memo_lookup(KIND, s, __name__) if cache else None for s in specs]
     todo = [s for s, f in zip(specs, found, strict=True) if f is None]
-    if scheduler is None:
-        scheduler = os.environ.get(ENV_SCHEDULER) or "local"
+    scheduler = default_scheduler(scheduler)
     if not todo:
         computed = []
     elif scheduler == "synchronous":
         computed = [_run_branch(s) for s in todo]
     else:
         with connect(scheduler, n_workers) as client:
-            wait_for_workers(client, WORKER_TIMEOUT_S)
-            check_cluster(client)
             computed = client.gather(client.map(_run_branch, todo, pure=False))
     new = iter(computed)
     results = []
