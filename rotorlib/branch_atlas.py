@@ -26,20 +26,14 @@ from typing import Any
 import numpy as np
 
 from . import checks
-from .atlas import (
-    ENV_SCHEDULER,
-    WORKER_TIMEOUT_S,
-    _check_cluster,
-    _connect,
-    _numba_follows_environment,
-    _wait_for_workers,
-)
+from .atlas_cluster import connect, default_scheduler, numba_follows_environment
 from .cache import memo_lookup, memo_store
 from .continuation import continue_branch
 from .description import Rotor, rotor_from_plain
 from .errors import InputError
 from .parameters import parameter as _parameter
 from .periodic import periodic_orbit
+from .settings import PROTOCOL
 
 __all__ = ["BranchAtlas", "BranchLine", "branch_atlas"]
 
@@ -50,7 +44,7 @@ def _run_branch(spec: dict[str, Any]) -> dict[str, Any]:
     """One continuation (plain data in, plain data out); the shooting runs on one numba thread by itself."""
     import warnings
 
-    _numba_follows_environment()  # before the shooting first asks for numba's thread pool
+    numba_follows_environment()  # before the shooting first asks for numba's thread pool
     t0 = time.perf_counter()
     rotor = rotor_from_plain(spec["rotor"])
     p = _parameter(rotor, spec["parameter"], "branch_atlas")
@@ -149,7 +143,7 @@ def branch_atlas(
     speeds_rpm: tuple[float, float] = (600.0, 15000.0),
     *,
     model: str = "lmm",
-    steps_per_rev: int = 128,
+    steps_per_rev: int = PROTOCOL.steps_per_rev,
     step: float = 100.0,
     max_points: int = 2000,
     film: int = 0,
@@ -214,16 +208,13 @@ def branch_atlas(
     # is not the client's)
     found = [memo_lookup(KIND, s, __name__) if cache else None for s in specs]
     todo = [s for s, f in zip(specs, found, strict=True) if f is None]
-    if scheduler is None:
-        scheduler = os.environ.get(ENV_SCHEDULER) or "local"
+    scheduler = default_scheduler(scheduler)
     if not todo:
         computed = []
     elif scheduler == "synchronous":
         computed = [_run_branch(s) for s in todo]
     else:
-        with _connect(scheduler, n_workers) as client:
-            _wait_for_workers(client, WORKER_TIMEOUT_S)
-            _check_cluster(client)
+        with connect(scheduler, n_workers) as client:
             computed = client.gather(client.map(_run_branch, todo, pure=False))
     new = iter(computed)
     results = []
