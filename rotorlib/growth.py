@@ -129,7 +129,7 @@ def growth_rates(sweep: Sweep, node: int | None = None, *, band_hz=None, tail: f
     A synthetic journal record: a 1x orbit plus a 25 Hz whirl growing at 0.5 1/s at the first speed and
     decaying at 2 1/s at the second.
 
-    >>> from rotorlib.plots import example_sweep
+    >>> from rotorlib.examples import example_sweep
     >>> s = example_sweep((3000, 3000.5), revolutions=64, steps_per_rev=32, whip_from_rpm=1e9)
     >>> t = np.stack([s.time(i) - s.time(i)[0] for i in range(2)])
     >>> for i, rate in enumerate((0.5, -2.0)):
@@ -323,7 +323,7 @@ def mode_growth_rates(sweep: Sweep, mode: str, regimes: Sequence[Regime | None] 
 
     Examples
     --------
-    >>> from rotorlib.plots import example_sweep
+    >>> from rotorlib.examples import example_sweep
     >>> s = example_sweep((3000, 3000.5), revolutions=64, steps_per_rev=32, whip_from_rpm=1e9)
     >>> for i in range(2):
     ...     t = s.time(i) - s.time(i)[0]
@@ -375,7 +375,7 @@ def decay_ratio(sweep: Sweep, node: int | None = None, window: int | None = None
 
     Examples
     --------
-    >>> from rotorlib.plots import example_sweep
+    >>> from rotorlib.examples import example_sweep
     >>> s = example_sweep()                    # synchronous, plus an undamped whip from 4500 rev/min
     >>> decay_ratio(s).round(2).tolist()
     [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]

@@ -43,6 +43,7 @@ from .filmstep import (
     wall_limit,
 )
 from .model import LinearModel, build_model
+from .record import SpeedRecord
 
 __all__ = ["CONTACT_ECCENTRICITY", "BatchResult", "NewmarkScheme", "TimeResult", "integrate", "integrate_batch"]
 
@@ -564,6 +565,12 @@ class TimeResult:
         if dof not in self.dofs:
             raise InputError(f"DOF {dof!r} was not recorded: allowed: {', '.join(self.dofs)}")
         return self.q[:, self.dofs.index(dof)]
+
+    def record(self) -> SpeedRecord:
+        """This history as a :class:`~rotorlib.record.SpeedRecord` (its analyses cached; no journal, clearance or
+        references: a TimeResult does not carry them)."""
+        return SpeedRecord(float(self.speed_rpm), np.asarray(self.t), np.asarray(self.q), tuple(self.dofs),
+                           int(self.steps_per_rev))
 
 
 def integrate(

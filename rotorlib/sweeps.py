@@ -45,6 +45,7 @@ from .description import Rotor
 from .errors import InputError
 from .model import build_model
 from .newmark import CONTACT_ECCENTRICITY, OFFSET, NewmarkScheme, _check_common, _initial_states, integrate_batch
+from .record import CascadeRows, SpeedRecord, default_dof, reference_pair, sweep_cascade_rows
 from .regimes import ModeLine, Regime, RegimeRow, classify, regime_table
 from .signal import Cascade, cascade, peak_to_peak
 
@@ -195,7 +196,7 @@ class Sweep:
 
         Examples
         --------
-        >>> from rotorlib.plots import example_sweep
+        >>> from rotorlib.examples import example_sweep
         >>> example_sweep().journal_nodes
         (5,)
         """
@@ -254,6 +255,73 @@ class Sweep:
         dof = dof or self._xy(None)[1]
         return np.where(self.ok, peak_to_peak(np.nan_to_num(self.signal(dof))), np.nan)
 
+    def record(self, speed_rpm: float) -> SpeedRecord:
+        """One swept speed that ran to the end, as a :class:`~rotorlib.record.SpeedRecord` (its analyses cached).
+
+        ``speed_rpm`` must be a swept speed (to 1e-6 relative). The record carries the journal and its clearance
+        for a rotor with one oil film, and the sweep's ``fn_ref_hz``.
+
+        Examples
+        --------
+        >>> from rotorlib.examples import example_sweep
+        >>> rec = example_sweep().record(5000)
+        >>> rec.speed_rpm, rec.q.shape, rec.journal_node, rec.clearance
+        (5000.0, (768, 2), 5, 0.0003)
+        >>> example_sweep().record(5100)  # doctest: +ELLIPSIS
+        Traceback (most recent call last):
+        ...
+        rotorlib.errors.InputError: Sweep.record: speed 5100 rev/min is not in the sweep: allowed: one of its 6 ...
+        """
+        where = "Sweep.record"
+        try:
+            s = float(speed_rpm)
+        except (TypeError, ValueError):
+            s = float("nan")
+        speeds = self.speeds_rpm
+        if len(speeds) == 0:
+            raise InputError(f"{where}: the sweep has no speeds: allowed: a sweep with at least one speed")
+        i = int(np.argmin(np.abs(speeds - s))) if np.isfinite(s) else 0
+        if not np.isfinite(s) or abs(speeds[i] - s) > 1e-6 * max(abs(s), 1.0):
+            raise InputError(f"{where}: speed {speed_rpm!r} rev/min is not in the sweep: allowed: one of its "
+                             f"{len(speeds)} speeds, {speeds.min():g} to {speeds.max():g} rev/min (nearest: "
+                             f"{speeds[i]:g})")
+        if not self.ok[i]:
+            why = self.errors.get(float(speeds[i]), f"status {int(self.status[i])}")
+            raise InputError(f"{where}: speed {speeds[i]:g} rev/min failed in the sweep ({why}): allowed: a speed "
+                             "that ran to the end")
+        nodes = self.journal_nodes
+        node = nodes[0] if len(nodes) == 1 else None
+        return SpeedRecord(float(speeds[i]), self.time(i), self.q[i], tuple(self.dofs), int(self.steps_per_rev),
+                           None if node is None else self.clearance_at(node), node, self.fn_ref_hz)
+
+    def cascade_rows(self, dof: str | None = None, *, speed_range: tuple[float, float] | None = None,
+                     f_max_hz: float | None = None, df_hz: float | None = None, max_lines: int | None = None,
+                     fn_ref_hz: tuple[float | None, float | None] | None = None) -> CascadeRows:
+        """Spectra of one DOF over ``speed_range`` (rev/min, both ends included) on one grid, failed speeds kept as
+        NaN rows (:class:`~rotorlib.record.CascadeRows`; the spectra are :func:`rotorlib.signal.cascade`'s).
+
+        Default DOF the journal's y; ``f_max_hz`` default 1.25 times the larger of the highest fr and fn2, the
+        lowest speed's Nyquist frequency at most; ``max_lines`` keeps at most that many successful speeds, evenly
+        in index with the first and last (every failed speed stays, marked); ``fn_ref_hz`` default the sweep's.
+
+        Examples
+        --------
+        >>> from rotorlib.examples import example_sweep
+        >>> rows = example_sweep(failed_rpm=(3000,)).cascade_rows(max_lines=3)
+        >>> rows.speeds_rpm.tolist(), rows.ok.tolist(), rows.n_speeds, rows.dof
+        ([1000.0, 3000.0, 4000.0, 6000.0], [True, False, True, True], 6, 'y5')
+        """
+        where = "Sweep.cascade_rows"
+        nodes = self.journal_nodes
+        if dof is None:
+            dof = default_dof(self.dofs, nodes[0] if len(nodes) == 1 else None)
+        elif dof not in self.dofs:
+            raise InputError(f"{where}: DOF {dof!r} was not recorded: allowed: {', '.join(self.dofs)}")
+        fn = reference_pair(self.fn_ref_hz if fn_ref_hz is None else fn_ref_hz, where)
+        return sweep_cascade_rows(self.speeds_rpm, self.ok, self.signal(dof), self.steps_per_rev, dof, fn,
+                                  speed_range=speed_range, f_max_hz=f_max_hz, df_hz=df_hz, max_lines=max_lines,
+                                  where=where)
+
     def memo_inputs(self) -> dict[str, Any]:
         """What determines this sweep's record: its inputs and its speeds (a :meth:`select`-ed part has fewer)."""
         return {"inputs": self.inputs, "speeds_rpm": self.speeds_rpm.tolist()}
@@ -266,7 +334,7 @@ class Sweep:
 
         Examples
         --------
-        >>> from rotorlib.plots import example_sweep
+        >>> from rotorlib.examples import example_sweep
         >>> example_sweep().reference_rule()      # a rig-like record: one film, fn1 and fn2 at rest
         'at-rest'
         """

@@ -27,8 +27,8 @@ import pytest
 import rotorlib.sweeps as sweeps_module
 from rotorlib import load_rotor
 from rotorlib.errors import InputError
+from rotorlib.examples import example_sweep
 from rotorlib.landmarks import involving, landmarks
-from rotorlib.plots import example_sweep
 from rotorlib.regimes import DECAY_FRACTION, ModeLine, classify, format_regime_table
 from rotorlib.stability import linear_stability
 from rotorlib.sweeps import ModeReferences, Sweep, loading_condition, mode_references, sweep

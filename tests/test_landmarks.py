@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 
 from rotorlib.errors import InputError
+from rotorlib.examples import example_sweep
 from rotorlib.landmarks import features_over, involving, landmarks, response_peaks, speed_ranges, unstable_ranges
-from rotorlib.plots import example_sweep
 from rotorlib.regimes import Regime, RegimeRow
 
 

@@ -16,11 +16,11 @@ import numpy as np
 import pytest
 from matplotlib.collections import QuadMesh
 from matplotlib.colors import LogNorm, to_hex, to_rgb
+from rotorlib.plots_atlas import example_atlas, plot_category_map, plot_onsets, plot_quantity_map
 
 from rotorlib.atlas import onsets
 from rotorlib.errors import InputError
 from rotorlib.plots import CATEGORY_COLOURS, FAILED_LABEL, MODE_COLOURS, category_colour
-from rotorlib.plots_atlas import example_atlas, plot_category_map, plot_onsets, plot_quantity_map
 from rotorlib.regimes import CATEGORIES
 
 

@@ -18,12 +18,6 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
-
-from rotorlib import load_rotor, loading_condition
-from rotorlib.continuation import continue_branch, self_excited_branch
-from rotorlib.errors import InputError
-from rotorlib.periodic import periodic_orbit
-from rotorlib.plots import MODE_COLOURS
 from rotorlib.plots_bifurcation import (
     EVENT_MARKERS,
     STABLE_STYLE,
@@ -33,6 +27,12 @@ from rotorlib.plots_bifurcation import (
     plot_multipliers,
     plot_periodic_orbits,
 )
+
+from rotorlib import load_rotor, loading_condition
+from rotorlib.continuation import continue_branch, self_excited_branch
+from rotorlib.errors import InputError
+from rotorlib.periodic import periodic_orbit
+from rotorlib.plots import MODE_COLOURS
 
 STEPS = 32  # coarse: what is drawn is under test, not the orbits' accuracy
 
@@ -225,8 +225,9 @@ def test_bad_input_is_refused_with_one_message(rig_branch):
 def test_criticality_figure_draws_l1_the_switch_and_the_checks():
     """plot_criticality draws the l1 values given (not recomputed), one vertical line per switch at its value, the
     subcritical side shaded, and the second method's points on the curve (a cross where it disagrees)."""
-    from rotorlib.hopf import rigid_rotor_criticality
     from rotorlib.plots_bifurcation import plot_criticality
+
+    from rotorlib.hopf import rigid_rotor_criticality
 
     rc = rigid_rotor_criticality([0.1, 0.2, 0.4])
     fig = plot_criticality(rc, checks={0.1: "subcritical", 0.4: "supercritical", 0.2: "subcritical"})

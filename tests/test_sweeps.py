@@ -403,7 +403,7 @@ def test_merge_pools_sweeps_in_speed_order_as_one_sweep_of_those_speeds(rig):
 
 
 def test_merge_keeps_the_errors_of_failed_speeds():
-    from rotorlib.plots import example_sweep
+    from rotorlib.examples import example_sweep
 
     a = example_sweep((1000.0, 3000.0), failed_rpm=(3000.0,))
     pooled = Sweep.merge(a, example_sweep((2000.0, 3000.0)))  # the first sweep given supplies 3000 rev/min

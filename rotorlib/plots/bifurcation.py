@@ -33,11 +33,12 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle
 
-from .continuation import Bifurcation, Branch
-from .errors import InputError
-from .hopf import RigidCriticality
-from .periodic import PeriodicOrbit
-from .plots import MODE_COLOURS, subplots
+from ..continuation import Bifurcation, Branch
+from ..errors import InputError
+from ..hopf import RigidCriticality
+from ..periodic import PeriodicOrbit
+from ..units import DISPLACEMENT_UNIT, UM_PER_M
+from .style import MODE_COLOURS, SPEED_LABEL, subplots
 
 __all__ = [
     "EVENT_MARKERS",
@@ -93,16 +94,16 @@ def _quantity(quantity: str, film: int, dof: str | None, where: str):
     if quantity == "peak-to-peak":
         if dof is None:
             raise InputError(f"{where}: quantity = 'peak-to-peak' needs dof: allowed: a DOF label such as 'x5'")
-        return f"Peak-to-peak {dof} (um)", lambda o: o.peak_to_peak(dof) * 1e6
+        return f"P-P amplitude of {dof} ({DISPLACEMENT_UNIT})", lambda o: o.peak_to_peak(dof) * UM_PER_M
     if quantity == "radius":
-        return "Orbit radius (half its largest extent) / c", lambda o: o.radius(film)
+        return "orbit radius (half its largest extent) / c", lambda o: o.radius(film)
     if quantity == "frequency-ratio":
-        return "Orbit frequency / running frequency", lambda o: 1.0 / o.period_revs
-    return "Largest eccentricity ratio e / c", lambda o: o.eccentricity(film)
+        return "orbit frequency / running frequency", lambda o: 1.0 / o.period_revs
+    return "largest eccentricity ratio e/c", lambda o: o.eccentricity(film)
 
 
 def _axis_label(b: Branch) -> str:
-    return "Speed (rev/min)" if b.parameter == "speed" else f"{b.parameter} ({b.units})"
+    return SPEED_LABEL if b.parameter == "speed" else f"{b.parameter} ({b.units})"
 
 
 def plot_branches(
@@ -157,7 +158,7 @@ def plot_branches(
     >>> fig = plot_branches({"loading 1": b}, references={"paper": 2730.0})
     >>> ax = fig.axes[0]
     >>> ax.get_xlabel(), ax.get_ylabel()
-    ('Speed (rev/min)', 'Orbit radius (half its largest extent) / c')
+    ('speed (rev/min)', 'orbit radius (half its largest extent) / c')
     >>> sorted({ln.get_linestyle() for ln in ax.lines if ln.get_label().startswith("_branch")})
     ['-', '--']
     >>> [t.get_text() for t in ax.get_legend().get_texts()][:3]
@@ -350,7 +351,7 @@ def plot_periodic_orbits(
     >>> fig = plot_periodic_orbits([periodic_orbit(rig, 2000.0, steps_per_rev=32)])
     >>> ax = fig.axes[0]
     >>> ax.get_xlabel(), [ln.get_linestyle() for ln in ax.lines][:1]
-    ('x / c', ['-'])
+    ('x/c', ['-'])
     >>> plt.close(fig)
     """
     where = "plot_periodic_orbits"
@@ -373,8 +374,8 @@ def plot_periodic_orbits(
     ax.set_xlim(-1.05, 1.05)
     ax.set_ylim(-1.05, 1.05)
     ax.set_aspect("equal")
-    ax.set_xlabel("x / c")
-    ax.set_ylabel("y / c")
+    ax.set_xlabel("x/c")
+    ax.set_ylabel("y/c")
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0, fontsize=8)
     if title:
         ax.set_title(title)
@@ -430,8 +431,8 @@ def plot_deviation_growth(
         m = len(n) // 2
         ax.plot(n, dev[m] * mu ** (n - n[m]), ":", color=colour, lw=1.1, label="_prediction")
     ax.set_yscale("log")
-    ax.set_xlabel("Periods after the perturbation")
-    ax.set_ylabel("Deviation from the orbit / c")
+    ax.set_xlabel("periods after the perturbation")
+    ax.set_ylabel("deviation from the orbit / c")
     handles = ax.get_legend_handles_labels()[0] + [
         Line2D([], [], color="k", ls=":", lw=1.1, label="|mu|max^n through the middle point")]
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0, fontsize=8)
@@ -456,7 +457,7 @@ def plot_criticality(rc: RigidCriticality, checks: Mapping[float, str] | None = 
     >>> from rotorlib.hopf import rigid_rotor_criticality
     >>> fig = plot_criticality(rigid_rotor_criticality([0.1, 0.2, 0.4]))
     >>> fig.axes[0].get_xlabel(), fig.axes[0].get_ylabel()
-    ('Static eccentricity ratio e/c at the threshold', 'First Lyapunov coefficient l1 (dimensionless)')
+    ('static eccentricity ratio e/c at the threshold', 'first Lyapunov coefficient l1 (dimensionless)')
     >>> plt.close(fig)
     """
     if not isinstance(rc, RigidCriticality):
@@ -486,8 +487,8 @@ def plot_criticality(rc: RigidCriticality, checks: Mapping[float, str] | None = 
     if agree["cross"]:
         x, y = zip(*agree["cross"], strict=True)
         ax.plot(x, y, "x", color="k", ms=9, label="shooting branch: the other criticality")
-    ax.set_xlabel("Static eccentricity ratio e/c at the threshold")
-    ax.set_ylabel("First Lyapunov coefficient l1 (dimensionless)")
+    ax.set_xlabel("static eccentricity ratio e/c at the threshold")
+    ax.set_ylabel("first Lyapunov coefficient l1 (dimensionless)")
     ax.set_title(title or "Criticality of the Hopf point: rigid rotor on two short bearings")
     ax.legend(fontsize=8, loc="lower left")
     return fig

@@ -2,7 +2,8 @@
 
 Each function takes result objects of :mod:`rotorlib.stability` or :mod:`rotorlib.runup`, draws on a new figure (or
 on the axes given) and returns the :class:`~matplotlib.figure.Figure`; save it with
-:func:`rotorlib.plots.save_figure`. Speeds in rev/min, frequencies in Hz, displacements over the clearance c.
+:func:`rotorlib.plots.save_figure`. Speeds in rev/min, frequencies in Hz, displacements and amplitudes in µm (the
+eccentricity e/c and the deviations of a decay over c).
 
 Contents
 --------
@@ -24,9 +25,10 @@ from matplotlib.colors import LogNorm
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from .plots import MODE_COLOURS, subplots
-from .runup import Spectrogram, WhipSpeeds
-from .stability import BearingCoefficients, RigidChart, StabilityMap, Threshold
+from ..runup import Spectrogram, WhipSpeeds
+from ..stability import BearingCoefficients, RigidChart, StabilityMap, Threshold
+from ..units import DISPLACEMENT_UNIT, UM_PER_M
+from .style import FREQUENCY_LABEL, MODE_COLOURS, SPEED_LABEL, TIME_LABEL, ZERO_PEAK_LABEL, subplots
 
 __all__ = [
     "plot_bearing_coefficients",
@@ -58,7 +60,7 @@ def plot_bearing_coefficients(bc: BearingCoefficients, closed_form: bool = True,
     >>> from rotorlib.stability import bearing_coefficients
     >>> fig = plot_bearing_coefficients(bearing_coefficients(load_rotor("data/rig.toml"), [1000, 4000, 16000]))
     >>> len(fig.axes), fig.axes[2].get_xlabel()
-    (4, 'Speed (rev/min)')
+    (4, 'speed (rev/min)')
     >>> plt.close(fig)
     """
     fig, ax = subplots(2, 2, figsize=(10.5, 7.0))
@@ -76,10 +78,10 @@ def plot_bearing_coefficients(bc: BearingCoefficients, closed_form: bool = True,
             bottom.plot(bc.speeds_rpm, dim[:, r, s] * scale, "-", color=colour, label=f"${name.upper()}_{{{lab}}}$")
         top.axhline(0, color="0.5", lw=0.8)
         bottom.axhline(0, color="0.5", lw=0.8)
-        top.set_xlabel("Eccentricity ratio e / c")
-        top.set_ylabel("Stiffness K c / W" if name == "k" else "Damping C c omega / W")
-        bottom.set_xlabel("Speed (rev/min)")
-        bottom.set_ylabel(f"{'Stiffness' if name == 'k' else 'Damping'} ({unit})")
+        top.set_xlabel("eccentricity ratio e/c")
+        top.set_ylabel("stiffness K c / W" if name == "k" else "damping C c omega / W")
+        bottom.set_xlabel(SPEED_LABEL)
+        bottom.set_ylabel(f"{'stiffness' if name == 'k' else 'damping'} ({unit})")
         bottom.set_xscale("log")
         handles = top.get_legend_handles_labels()[0]
         if cf is not None:
@@ -108,7 +110,7 @@ def plot_stability_map(sm: StabilityMap, thresholds: Sequence[Threshold] = (), m
     >>> from rotorlib.stability import stability_map
     >>> fig = plot_stability_map(stability_map(load_rotor("data/rig.toml"), [3000, 9000, 15000]))
     >>> [a.get_ylabel() for a in fig.axes]
-    ['Frequency (Hz)', 'Log decrement']
+    ['frequency (Hz)', 'log decrement']
     >>> plt.close(fig)
     """
     fig, (af, ad) = subplots(1, 2, figsize=(11, 4.3))
@@ -117,6 +119,8 @@ def plot_stability_map(sm: StabilityMap, thresholds: Sequence[Threshold] = (), m
     d = sm.log_decrements
     for whirl, face in (("FW", None), ("BW", "none")):
         sel = sm.whirl == whirl
+        if not sel.any():  # the legend names only what is drawn
+            continue
         kw = {"ls": "", "marker": "o", "ms": 3.5, "color": MODE_COLOURS[0] if whirl == "FW" else MODE_COLOURS[1]}
         if face:
             kw["mfc"] = face
@@ -135,10 +139,10 @@ def plot_stability_map(sm: StabilityMap, thresholds: Sequence[Threshold] = (), m
         ad.annotate(f"{th.speed_rpm:.0f} rev/min\n{th.whirl_hz:.1f} Hz", (th.speed_rpm, lo), xytext=(4, 6),
                     textcoords="offset points", fontsize=7.5, color=MODE_COLOURS[2 + i])
     for a in (af, ad):
-        a.set_xlabel("Speed (rev/min)")
+        a.set_xlabel(SPEED_LABEL)
         a.set_xlim(sm.speeds_rpm[0], sm.speeds_rpm[-1])
-    af.set_ylabel("Frequency (Hz)")
-    ad.set_ylabel("Log decrement")
+    af.set_ylabel(FREQUENCY_LABEL)
+    ad.set_ylabel("log decrement")
     af.legend(loc="upper left")
     ad.legend(loc="upper right")
     return fig
@@ -166,12 +170,12 @@ def plot_rigid_chart(chart: RigidChart, limit: float | None = None,
         a.plot(x[ok], chart.speed_bar[ok], "-", color=MODE_COLOURS[0], label="threshold (stable below)")
         a.fill_between(x[ok], chart.speed_bar[ok], top, color=MODE_COLOURS[1], alpha=0.12, label="unstable")
         a.set_ylim(0, top)
-        a.set_ylabel("Threshold speed omega sqrt(c / g)")
+        a.set_ylabel("threshold speed omega sqrt(c / g)")
     if limit is not None:
         ae.axvline(limit, color=MODE_COLOURS[1], ls="--", lw=1.2, label=f"e = {limit:.3f}: stable above")
     for i, (label, (e, sb)) in enumerate((points or {}).items()):
         ae.plot([e], [sb], "s", color=MODE_COLOURS[2 + i], label=label)
-    ae.set_xlabel("Eccentricity ratio e / c")
+    ae.set_xlabel("eccentricity ratio e/c")
     ae.set_xlim(0, 1)
     asf.set_xscale("log")
     asf.set_xlabel("Sommerfeld number S (L/D)^2")
@@ -215,8 +219,8 @@ def plot_decay_and_growth(curves: Mapping[str, tuple[np.ndarray, np.ndarray]],
     lo = min(float(np.min(dev[dev > 0])) for _, dev in curves.values())
     hi = max(float(np.max(dev)) for _, dev in curves.values())
     ax.set_ylim(lo / 3, hi * 3)  # the linear extrapolations would run off the data
-    ax.set_xlabel("Time (s)")
-    ax.set_ylabel("Journal deviation from equilibrium / c")
+    ax.set_xlabel(TIME_LABEL)
+    ax.set_ylabel("journal deviation from equilibrium / c")
     ax.legend(loc="best")
     if orbits:
         ao = axes[1]
@@ -225,8 +229,8 @@ def plot_decay_and_growth(curves: Mapping[str, tuple[np.ndarray, np.ndarray]],
         for i, (label, (x, y)) in enumerate(orbits.items()):
             ao.plot(x, y, "-", color=MODE_COLOURS[i], lw=0.8, label=label)
         ao.set_aspect("equal")
-        ao.set_xlabel("x / c")
-        ao.set_ylabel("y / c")
+        ao.set_xlabel("x/c")
+        ao.set_ylabel("y/c")
         ao.legend(loc="upper left", fontsize=7.5)
     return fig
 
@@ -235,35 +239,36 @@ def plot_critical_passage(runs: Mapping[str, tuple[np.ndarray, np.ndarray]], ste
                           ax: Axes | None = None) -> Figure:
     """Orbit radius against speed through a critical speed, beside the steady-state (frequency-domain) amplitude.
 
-    ``runs``: label -> ``(speed_rpm, radius_m)``; ``steady``: ``(speed_rpm, amplitude_m)``. Shown in mm.
+    ``runs``: label -> ``(speed_rpm, radius_m)``; ``steady``: ``(speed_rpm, amplitude_m)``. Shown in µm.
 
     Examples
     --------
     >>> s = np.linspace(1000, 2500, 50)
     >>> fig = plot_critical_passage({"up": (s, 1e-3 * np.ones(50))}, (s, 1e-3 * np.ones(50)))
     >>> fig.axes[0].get_ylabel()
-    'Disc orbit radius (mm)'
+    'disc orbit radius (µm)'
     >>> plt.close(fig)
     """
     if ax is None:
         fig, ax = subplots()
     else:
         fig = ax.figure
-    ax.plot(steady[0], steady[1] * 1e3, "-", color="k", lw=2.2, alpha=0.35, label="steady state (frequency domain)")
+    ax.plot(steady[0], steady[1] * UM_PER_M, "-", color="k", lw=2.2, alpha=0.35,
+            label="steady state (frequency domain)")
     for i, (label, (s, r)) in enumerate(runs.items()):
-        ax.plot(s, r * 1e3, "-", color=MODE_COLOURS[i], lw=1.0, label=label)
-    ax.set_xlabel("Speed (rev/min)")
-    ax.set_ylabel("Disc orbit radius (mm)")
+        ax.plot(s, r * UM_PER_M, "-", color=MODE_COLOURS[i], lw=1.0, label=label)
+    ax.set_xlabel(SPEED_LABEL)
+    ax.set_ylabel(f"disc orbit radius ({DISPLACEMENT_UNIT})")
     ax.legend(loc="upper left")
     return fig
 
 
 def plot_spectrogram(sg: Spectrogram, clearance: float, max_hz: float = 150.0, fn_hz: Sequence[float] = (),
                      floor: float = 1e-4, title: str | None = None) -> Figure:
-    """Cascade of a run-up (left, speed rising) and run-down (right, speed falling) as amplitude maps over c.
+    """Cascade of a run-up (left, speed rising) and run-down (right, speed falling) as amplitude maps (0-peak, µm).
 
     The 1x and 0.5x lines follow the running speed; ``fn_hz`` (e.g. fn1, fn2) are drawn as horizontal lines.
-    Amplitudes below ``floor`` (over c) are clipped; the colour scale is logarithmic.
+    Amplitudes below ``floor`` times the ``clearance`` (m) are clipped; the colour scale is logarithmic.
 
     Examples
     --------
@@ -273,19 +278,20 @@ def plot_spectrogram(sg: Spectrogram, clearance: float, max_hz: float = 150.0, f
     >>> sg = spectrogram(1e-5 * np.cos(2 * np.pi * 28 * t) + 1e-6 * np.cos(p.angle(t)), 1000.0, p)
     >>> fig = plot_spectrogram(sg, 3e-4, fn_hz=(28.6,))
     >>> [a.get_xlabel() for a in fig.axes[:2]]
-    ['Speed (rev/min), run-up', 'Speed (rev/min), run-down']
+    ['speed (rev/min), run-up', 'speed (rev/min), run-down']
     >>> plt.close(fig)
     """
     fig, axes = subplots(1, 2, figsize=(12, 4.6), sharey=True)
     keep = sg.freq_hz <= max_hz
     f = sg.freq_hz[keep]
-    amp = np.clip(sg.amplitude[:, keep] / clearance, floor, None)
-    norm = LogNorm(vmin=floor, vmax=max(float(amp.max()), floor * 10))
+    low = floor * clearance * UM_PER_M
+    amp = np.clip(sg.amplitude[:, keep] * UM_PER_M, low, None)
+    norm = LogNorm(vmin=low, vmax=max(float(amp.max()), low * 10))
     mesh = None
     for ax, sense, label in ((axes[0], 1, "run-up"), (axes[1], -1, "run-down")):
         sel = np.flatnonzero(sg.direction == sense)
         if sel.size < 2:
-            ax.set_xlabel(f"Speed (rev/min), {label}")
+            ax.set_xlabel(f"{SPEED_LABEL}, {label}")
             continue
         s = sg.speed_rpm[sel]
         order = np.argsort(s)
@@ -297,12 +303,12 @@ def plot_spectrogram(sg: Spectrogram, clearance: float, max_hz: float = 150.0, f
             ax.axhline(fn, color="orange", lw=0.8, ls="-.")
         ax.set_xlim(s.min(), s.max())
         ax.set_ylim(0, max_hz)
-        ax.set_xlabel(f"Speed (rev/min), {label}")
+        ax.set_xlabel(f"{SPEED_LABEL}, {label}")
         ax.grid(False)
     axes[1].invert_xaxis()
-    axes[0].set_ylabel("Frequency (Hz)")
+    axes[0].set_ylabel(FREQUENCY_LABEL)
     if mesh is not None:
-        fig.colorbar(mesh, ax=axes, label="Amplitude / c", shrink=0.9)
+        fig.colorbar(mesh, ax=axes, label=ZERO_PEAK_LABEL, shrink=0.9)
     if title:
         fig.suptitle(title)
     return fig
@@ -311,7 +317,8 @@ def plot_spectrogram(sg: Spectrogram, clearance: float, max_hz: float = 150.0, f
 def plot_whip_hysteresis(items: Mapping[str, tuple[Spectrogram, WhipSpeeds]], clearance: float,
                          ax: Axes | None = None) -> Figure:
     """Amplitude of the subsynchronous line near fn1 against speed, up (solid) and down (dashed), with onsets
-    (triangles up) and offsets (triangles down) and each run's threshold (dotted).
+    (triangles up) and offsets (triangles down) and each run's threshold (dotted); 0-peak, in µm, clipped below
+    1e-6 times the ``clearance`` (m).
 
     Examples
     --------
@@ -340,7 +347,7 @@ def plot_whip_hysteresis(items: Mapping[str, tuple[Spectrogram, WhipSpeeds]], cl
     drawn = set()  # the kinds of line and marker drawn: the legend names only those
     for i, (label, (sg, w)) in enumerate(items.items()):
         colour = MODE_COLOURS[i % len(MODE_COLOURS)]
-        a = np.clip(w.sub_amplitude / clearance, 1e-6, None)
+        a = np.clip(w.sub_amplitude * UM_PER_M, 1e-6 * clearance * UM_PER_M, None)
         for sense, ls in ((1, "-"), (-1, "--")):
             sel = sg.direction == sense
             if sel.any():
@@ -349,12 +356,12 @@ def plot_whip_hysteresis(items: Mapping[str, tuple[Spectrogram, WhipSpeeds]], cl
                 drawn.add(sense)
         for v, marker in ((w.onset_rpm, "^"), (w.offset_rpm, "v")):
             if v is not None:
-                ax.plot([v], [w.threshold / clearance], marker, color=colour, ms=8, mec="k", zorder=5)
+                ax.plot([v], [w.threshold * UM_PER_M], marker, color=colour, ms=8, mec="k", zorder=5)
                 drawn.add(marker)
-        ax.axhline(w.threshold / clearance, color=colour, ls=":", lw=0.8)
+        ax.axhline(w.threshold * UM_PER_M, color=colour, ls=":", lw=0.8)
     ax.set_yscale("log")
-    ax.set_xlabel("Speed (rev/min)")
-    ax.set_ylabel("Subsynchronous amplitude near fn1 / c")
+    ax.set_xlabel(SPEED_LABEL)
+    ax.set_ylabel(f"subsynchronous amplitude near fn1, 0-peak ({DISPLACEMENT_UNIT})")
     keys = [(1, Line2D([], [], color="k", ls="-", label="run-up")),
             (-1, Line2D([], [], color="k", ls="--", label="run-down")),
             ("^", Line2D([], [], ls="", marker="^", color="k", label="onset (up)")),

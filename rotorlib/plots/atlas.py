@@ -1,4 +1,4 @@
-"""Figures of a regime atlas (notebook 11, issue #9), in the house style of :mod:`rotorlib.plots`.
+"""Figures of a regime atlas (notebook 11, issue #9), in the house style of :mod:`rotorlib.plots.style`.
 
 Each function takes a dataset of :meth:`rotorlib.atlas.Study.dataset` (or the onsets of
 :func:`rotorlib.atlas.onsets`), draws on a new figure (or on the axes given) and returns the
@@ -32,35 +32,38 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
-from .errors import InputError
-from .plots import (
-    DISPLACEMENT_UNIT,
+from ..errors import InputError
+from ..regimes import CATEGORIES
+from ..units import DISPLACEMENT_UNIT, UM_PER_M
+from .style import (
     FAILED_LABEL,
     FAILED_STYLE,
     MODE_COLOURS,
-    _styled,
+    SPEED_LABEL,
     category_colour,
+    cell_edges,
+    place_legend,
+    styled,
     subplots,
 )
-from .regimes import CATEGORIES
 
-__all__ = ["example_atlas", "plot_category_map", "plot_onsets", "plot_quantity_map"]
+__all__ = ["plot_category_map", "plot_onsets", "plot_quantity_map"]
 
 AXIS_LABELS = {
-    "phase_deg": "Phase of disc 2's unbalance (deg)",
-    "me": "Unbalance of each disc (kg m)",
-    "clearance": "Journal clearance (m)",
-    "viscosity": "Oil viscosity (Pa s)",
+    "phase_deg": "phase of disc 2's unbalance (deg)",
+    "me": "me of each disc (kg m)",
+    "clearance": "journal clearance (m)",
+    "viscosity": "oil viscosity (Pa s)",
 }
 """Axis label of the rig's parameter axes (the :mod:`rotorlib.parameters` aliases); any other axis is labelled by
 its parameter name and units (``journal[A].clearance (m)``)."""
 
 QUANTITY_LABELS = {
-    "sub_hz": "Strongest subsynchronous line",
-    "sub_amplitude": "Its amplitude",
-    "fn1_hz": "First-mode line",
-    "fn2_hz": "Second-mode line",
-    "peak_to_peak": "Journal y, peak-to-peak",
+    "sub_hz": "strongest subsynchronous line",
+    "sub_amplitude": "its amplitude, 0-peak",
+    "fn1_hz": "first-mode line",
+    "fn2_hz": "second-mode line",
+    "peak_to_peak": "journal y, P-P amplitude",
 }
 """Colour-bar label of each variable of an atlas (its unit is added)."""
 
@@ -77,28 +80,17 @@ ONSET_STYLES = {
 """Label, colour and line style of each onset drawn by :func:`plot_onsets` (mode colours: fn1 blue, fn2 red)."""
 
 _MARKERS = ("o", "s", "^", "D", "v")
-_UM = 1e6  # m -> µm
 
 
 def _categories(da: Any) -> list[str]:
     """The category of each code 0, 1, ... of an atlas's ``category`` variable (:func:`rotorlib.atlas.category_names`);
     the paper's when the variable has no legend (a dataset made by hand)."""
-    from .atlas import category_names
+    from ..atlas import category_names
 
     if "flag_meanings" not in da.attrs:
         return list(CATEGORIES)
     names = category_names(da.to_dataset(name="category"))
     return [names[k] for k in sorted(names) if k >= 0]
-
-
-def _edges(c: np.ndarray) -> np.ndarray:
-    """Cell edges midway between centres, the ends half a step out (one centre: +-1 %)."""
-    c = np.asarray(c, dtype=float)
-    if c.size == 1:
-        half = max(abs(c[0]) * 0.01, 1e-12)
-        return np.array([c[0] - half, c[0] + half])
-    mid = 0.5 * (c[1:] + c[:-1])
-    return np.concatenate([[2 * c[0] - mid[0]], mid, [2 * c[-1] - mid[-1]]])
 
 
 def _plane(ds: Any, var: str, y: str, sel: Mapping[str, float], where: str) -> tuple[Any, Any]:
@@ -121,7 +113,7 @@ def _y_axis(values: np.ndarray, y: str, y_ref: float | None, units: str) -> tupl
     if y_ref is None:
         if units == "m" and y.endswith("clearance"):  # a clearance reads in micrometres, as every displacement
             label = AXIS_LABELS.get(y, f"{y} (m)").replace("(m)", f"({DISPLACEMENT_UNIT})")
-            return values * _UM, label
+            return values * UM_PER_M, label
         return values, AXIS_LABELS.get(y, f"{y} ({units})")
     if not (np.isfinite(y_ref) and y_ref > 0):
         raise InputError(f"y_ref = {y_ref!r}: allowed: a finite number > 0 (the unit of the y axis)")
@@ -130,10 +122,10 @@ def _y_axis(values: np.ndarray, y: str, y_ref: float | None, units: str) -> tupl
 
 
 def _mesh_axes(ax: Axes, speeds: np.ndarray, yv: np.ndarray, y: str, y_label: str) -> None:
-    ax.set_xlabel("Speed (rev/min)")
+    ax.set_xlabel(SPEED_LABEL)
     ax.set_ylabel(y_label)
-    ax.set_xlim(*_edges(speeds)[[0, -1]])
-    ax.set_ylim(*_edges(yv)[[0, -1]])
+    ax.set_xlim(*cell_edges(speeds, 1e-12)[[0, -1]])
+    ax.set_ylim(*cell_edges(yv, 1e-12)[[0, -1]])
     ax.grid(False)
     if y.endswith("phase_deg") and yv.size > 1 and np.ptp(yv) >= 90:  # any unbalance's phase: 30-degree ticks
         ax.set_yticks(np.arange(np.ceil(yv.min() / 30) * 30, yv.max() + 1e-9, 30))
@@ -148,20 +140,7 @@ def _failed(ax: Axes, speeds: np.ndarray, yv: np.ndarray, status: np.ndarray) ->
     return [Line2D([], [], label=FAILED_LABEL, **FAILED_STYLE)]
 
 
-def _legend(ax: Axes, handles: list, where: str | None, below: bool = False) -> None:
-    """Legend right of the axes (``"outside"``; below them when a colour bar is on the right), inside, or none."""
-    if where not in ("outside", "inside", None):
-        raise InputError(f"legend = {where!r}: allowed: 'outside', 'inside' or None")
-    if where == "outside" and below:
-        ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(0.0, -0.16), ncol=len(handles),
-                  borderaxespad=0)
-    elif where == "outside":
-        ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
-    elif where == "inside":
-        ax.legend(handles=handles, loc="best")
-
-
-@_styled
+@styled
 def plot_category_map(ds: Any, y: str, ax: Axes | None = None, *, y_ref: float | None = None,
                       title: str | None = None, legend: str | None = "outside", **sel: float) -> Figure:
     """The regime category at every point of an atlas: speed on x, one parameter on y.
@@ -190,10 +169,11 @@ def plot_category_map(ds: Any, y: str, ax: Axes | None = None, *, y_ref: float |
 
     Examples
     --------
+    >>> from rotorlib.examples import example_atlas
     >>> fig = plot_category_map(example_atlas(), "phase_deg")
     >>> ax = fig.axes[0]
     >>> ax.get_xlabel(), ax.get_ylabel()
-    ('Speed (rev/min)', "Phase of disc 2's unbalance (deg)")
+    ('speed (rev/min)', "phase of disc 2's unbalance (deg)")
     >>> [t.get_text() for t in ax.get_legend().get_texts()]
     ['synchronous', 'fn1', 'fn2', 'fn1+fn2', 'failed speed (contact/divergence)']
     >>> plt.close(fig)
@@ -206,18 +186,18 @@ def plot_category_map(ds: Any, y: str, ax: Axes | None = None, *, y_ref: float |
     fig, ax = (subplots(figsize=(7.5, 3.8)) if ax is None else (ax.figure, ax))
     cmap = ListedColormap([category_colour(c) for c in names])
     norm = BoundaryNorm(np.arange(-0.5, len(names)), cmap.N)
-    ax.pcolormesh(_edges(speeds), _edges(yv), np.ma.masked_less(codes, 0), cmap=cmap, norm=norm,
+    ax.pcolormesh(cell_edges(speeds, 1e-12), cell_edges(yv, 1e-12), np.ma.masked_less(codes, 0), cmap=cmap, norm=norm,
                   rasterized=True)
     _mesh_axes(ax, speeds, yv, y, y_label)
     handles: list = [Patch(facecolor=category_colour(c), label=c) for k, c in enumerate(names) if (codes == k).any()]
     handles += _failed(ax, speeds, yv, status.values)
-    _legend(ax, handles, legend)
+    place_legend(ax, handles, legend)
     if title:
         ax.set_title(title)
     return fig
 
 
-@_styled
+@styled
 def plot_quantity_map(ds: Any, var: str, y: str, ax: Axes | None = None, *, y_ref: float | None = None,
                       log: bool | None = None, cmap: str = "viridis", vmin: float | None = None,
                       vmax: float | None = None, mark_modes: bool = True, label: str | None = None,
@@ -252,9 +232,10 @@ def plot_quantity_map(ds: Any, var: str, y: str, ax: Axes | None = None, *, y_re
 
     Examples
     --------
+    >>> from rotorlib.examples import example_atlas
     >>> fig = plot_quantity_map(example_atlas(), "peak_to_peak", "phase_deg")
     >>> fig.axes[1].get_ylabel()   # the colour bar
-    'Journal y, peak-to-peak (µm)'
+    'journal y, P-P amplitude (µm)'
     >>> plt.close(fig)
     """
     da, status = _plane(ds, var, y, sel, "plot_quantity_map")
@@ -263,7 +244,7 @@ def plot_quantity_map(ds: Any, var: str, y: str, ax: Axes | None = None, *, y_re
     units = da.attrs.get("units", "")
     values = np.asarray(da.values, dtype=float)
     if units == "m":
-        values, units = values * _UM, DISPLACEMENT_UNIT
+        values, units = values * UM_PER_M, DISPLACEMENT_UNIT
     log = (da.attrs.get("units") == "m") if log is None else bool(log)
     finite = values[np.isfinite(values)]
     if log:
@@ -276,7 +257,7 @@ def plot_quantity_map(ds: Any, var: str, y: str, ax: Axes | None = None, *, y_re
     cm = plt.get_cmap(cmap).with_extremes(bad=NO_VALUE_COLOUR)
     fig, ax = (subplots(figsize=(7.5, 3.8)) if ax is None else (ax.figure, ax))
     shown = np.ma.masked_invalid(np.where(values > 0, values, np.nan) if log else values)
-    mesh = ax.pcolormesh(_edges(speeds), _edges(yv), shown, cmap=cm, norm=norm, rasterized=True)
+    mesh = ax.pcolormesh(cell_edges(speeds, 1e-12), cell_edges(yv, 1e-12), shown, cmap=cm, norm=norm, rasterized=True)
     _mesh_axes(ax, speeds, yv, y, y_label)
     text = label or QUANTITY_LABELS.get(var, var)
     cbar = fig.colorbar(mesh, ax=ax, label=f"{text} ({units})" if units else text, pad=0.02)
@@ -292,13 +273,13 @@ def plot_quantity_map(ds: Any, var: str, y: str, ax: Axes | None = None, *, y_re
         handles.append(Patch(facecolor=NO_VALUE_COLOUR, edgecolor="0.6", label=no_value))
     handles += _failed(ax, speeds, yv, status.values)
     if handles:
-        _legend(ax, handles, legend, below=True)
+        place_legend(ax, handles, legend, below=True)
     if title:
         ax.set_title(title)
     return fig
 
 
-@_styled
+@styled
 def plot_onsets(items: Mapping[str, Any], along: str, ax: Axes | None = None, *, y_ref: float | None = None,
                 quantities: Sequence[str] = ("whirl_onset_rpm", "whip_onset_rpm", "fn2_onset_rpm"),
                 title: str | None = None, legend: str | None = "outside") -> Figure:
@@ -318,9 +299,10 @@ def plot_onsets(items: Mapping[str, Any], along: str, ax: Axes | None = None, *,
     Examples
     --------
     >>> from rotorlib.atlas import onsets
+    >>> from rotorlib.examples import example_atlas
     >>> fig = plot_onsets({"example": onsets(example_atlas(), "phase_deg")}, "phase_deg")
     >>> fig.axes[0].get_ylabel(), [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
-    ('Speed (rev/min)', ['whirl onset', 'whip onset', 'fn2 onset'])
+    ('speed (rev/min)', ['whirl onset', 'whip onset', 'fn2 onset'])
     >>> plt.close(fig)
     """
     if not isinstance(items, Mapping) or not items:
@@ -346,45 +328,10 @@ def plot_onsets(items: Mapping[str, Any], along: str, ax: Axes | None = None, *,
                               mfc="white" if ls != "-" else colour)
             handles.append(line)
     ax.set_xlabel(x_label)
-    ax.set_ylabel("Speed (rev/min)")
+    ax.set_ylabel(SPEED_LABEL)
     if along.endswith("phase_deg") and y_ref is None:
         ax.set_xticks(np.arange(0, max(180.0, float(np.max(x))) + 1, 30))
-    _legend(ax, handles, legend)
+    place_legend(ax, handles, legend)
     if title:
         ax.set_title(title)
     return fig
-
-
-def example_atlas():
-    """A small synthetic atlas dataset for the examples and tests: 6 speeds x 3 phases, **not** a rotor response.
-
-    It has the variables and attributes of :meth:`rotorlib.atlas.Study.dataset` that the figures read:
-    ``category``, ``status`` (one failed point), ``sub_hz``, ``peak_to_peak``, and the reference frequencies.
-
-    Examples
-    --------
-    >>> ds = example_atlas()
-    >>> dict(ds.sizes), int((ds.status > 0).sum())
-    ({'speed_rpm': 6, 'phase_deg': 3}, 1)
-    """
-    import xarray as xr
-
-    legend = {"flag_values": np.arange(-1, len(CATEGORIES), dtype=np.int8),
-              "flag_meanings": " ".join(("none", *CATEGORIES))}
-    s, n, w, b = (CATEGORIES.index(c) for c in ("synchronous", "fn1", "fn2", "fn1+fn2"))
-    cat = np.array([[s, s, s], [n, n, n], [s, s, b], [s, s, -1], [n, s, w], [n, n, b]], dtype=np.int8)
-    status = np.where(cat < 0, 1, 0).astype(np.int8)
-    speeds = np.array([2000.0, 3000.0, 4000.0, 5000.0, 6000.0, 7000.0])
-    fr = speeds[:, None] / 60 * np.ones((1, 3))
-    sub = np.where(cat == n, 28.0, np.where(cat == w, 100.0, np.where(cat == b, 100.0, np.nan)))
-    sub = np.where(cat == n, np.minimum(fr / 2, 28.0), sub)
-    pp = np.where(cat == s, 20e-6, 150e-6) * (1 + np.arange(3))[None, :] / 2
-    pp = np.where(status > 0, np.nan, pp)
-    dims = ("speed_rpm", "phase_deg")
-    return xr.Dataset(
-        {"category": (dims, cat, legend), "status": (dims, status),
-         "sub_hz": (dims, sub, {"units": "Hz"}), "peak_to_peak": (dims, pp, {"units": "m"})},
-        coords={"speed_rpm": ("speed_rpm", speeds, {"units": "rev/min"}),
-                "phase_deg": ("phase_deg", [0.0, 90.0, 180.0], {"units": "degree"}), "me": 1.1838e-4},
-        attrs={"fn1_ref_hz": 28.5, "fn2_ref_hz": 102.0},
-    )
