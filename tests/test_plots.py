@@ -23,6 +23,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
 import rotorlib as rl
+from rotorlib import paths
 from rotorlib import plots as P
 from rotorlib.errors import InputError
 from rotorlib.newmark import integrate
@@ -101,8 +102,8 @@ def test_cascade_map_axes_units_colorbar_and_reference_lines(lc1):
     fig = P.plot_cascade_map(lc1, f_max_hz=150.0)
     assert isinstance(fig, Figure)
     ax, bar = fig.axes
-    assert (ax.get_xlabel(), ax.get_ylabel(), bar.get_ylabel()) == ("Speed (rev/min)", "Frequency (Hz)",
-                                                                     "Amplitude (µm)")
+    assert (ax.get_xlabel(), ax.get_ylabel(), bar.get_ylabel()) == ("speed (rev/min)", "frequency (Hz)",
+                                                                     "amplitude, 0-peak (µm)")
     assert order_line(ax, 1.0) is not None and order_line(ax, 0.5) is not None
     fn1, fn2 = lc1.fn_ref_hz
     horizontals = [line.get_ydata()[0] for line in ax.lines if np.ptp(line.get_ydata()) == 0]
@@ -180,8 +181,8 @@ def test_waterfall_axes_lines_and_subsampling(lc1):
     fig = P.plot_cascade_waterfall(lc1, max_lines=3)
     ax = fig.axes[0]
     assert ax.name == "3d"
-    assert (ax.get_xlabel(), ax.get_ylabel(), ax.get_zlabel()) == ("Frequency (Hz)", "Speed (rev/min)",
-                                                                   "Amplitude (µm)")
+    assert (ax.get_xlabel(), ax.get_ylabel(), ax.get_zlabel()) == ("frequency (Hz)", "speed (rev/min)",
+                                                                   "amplitude, 0-peak (µm)")
     fig.canvas.draw()
     assert len(ax.collections[0].get_paths()) == 3
     texts = [t.get_text() for t in ax.texts]
@@ -196,10 +197,10 @@ def test_waterfall_axes_lines_and_subsampling(lc1):
 
 def test_waterfall_subsampling_keeps_the_ends_and_the_amplitude_scale(lc1):
     # evenly in index, first and last kept: 5 speeds, 3 lines -> indices 0, 2, 4
-    data = P._cascade_data(lc1, None, None, 150.0, None, None, "test", max_lines=3)
+    data = lc1.cascade_rows(f_max_hz=150.0, max_lines=3)
     assert data.speeds_rpm.tolist() == [1500.0, 3000.0, 6000.0]
     np.testing.assert_allclose(data.amplitude, lc1.cascade(f_max_hz=150.0).amplitude[[0, 2, 4]], rtol=REL)
-    fig = P.plot_cascade_waterfall(lc1, f_max_hz=150.0)
+    fig = P.plot_cascade_waterfall(lc1, f_max_hz=150.0, clip_synchronous=False)
     top = 1.05 * lc1.cascade(f_max_hz=150.0).amplitude.max() * 1e6  # the z axis reads µm
     assert fig.axes[0].get_zlim()[1] == pytest.approx(top, rel=REL)
 
@@ -220,7 +221,7 @@ def test_waterfall_marks_failed_speeds_and_needs_3d_axes(failed):
 def test_amplitude_frequency_overlays_sweeps_in_micrometres(lc1, lc2):
     fig = P.plot_amplitude_frequency([lc1, lc2], labels=["LC1", "LC2"])
     ax = fig.axes[0]
-    assert (ax.get_xlabel(), ax.get_ylabel()) == ("Speed (rev/min)", "P-P amplitude of y5 (µm)")
+    assert (ax.get_xlabel(), ax.get_ylabel()) == ("speed (rev/min)", "P-P amplitude (µm)")
     curves = [line for line in ax.lines if line.get_label() in ("LC1", "LC2")]
     assert [c.get_label() for c in curves] == ["LC1", "LC2"]
     np.testing.assert_allclose(curves[0].get_ydata(), lc1.peak_to_peak() * 1e6, rtol=REL)
@@ -260,11 +261,11 @@ def test_amplitude_frequency_linear_response_and_kinds(rig, lc1):
     lin = unbalance_response(rl.loading_condition(rig, 1), np.arange(600, 8001, 50.0), ["x4", "y4"])
     fig = P.plot_amplitude_frequency(lin, dof="y4", kind="0-p")
     ax = fig.axes[0]
-    assert ax.get_ylabel() == "Amplitude (0-p) of y4 (µm)"
+    assert ax.get_ylabel() == "amplitude, 0-peak (µm)"
     np.testing.assert_allclose(ax.lines[0].get_ydata(), lin.amplitude("y4") * 1e6, rtol=REL)
     fig = P.plot_amplitude_frequency([lin, lc1], dof="y4", labels=["linear", "LC1 nonlinear"])
     ax = fig.axes[0]
-    assert ax.get_ylabel() == "P-P amplitude of y4 (µm)"
+    assert ax.get_ylabel() == "P-P amplitude (µm)"
     np.testing.assert_allclose(ax.lines[0].get_ydata(), 2 * lin.amplitude("y4") * 1e6, rtol=REL)
     peak = lin.speeds_rpm[np.argmax(lin.amplitude("y4"))]
     assert abs(peak - 1750) <= 100  # the paper's first peak of Fig. 10, about 1,750 rev/min
@@ -283,7 +284,7 @@ def test_amplitude_frequency_linear_response_and_kinds(rig, lc1):
 def test_waveform_shows_the_last_revolutions(lc1, run):
     fig = P.plot_waveform((lc1, 3000), revolutions=5)
     ax = fig.axes[0]
-    assert (ax.get_xlabel(), ax.get_ylabel()) == ("Time (s)", "Displacement y5 (µm)")
+    assert (ax.get_xlabel(), ax.get_ylabel()) == ("time (s)", "displacement y5 (µm)")
     line = ax.lines[0]
     i = lc1.index(3000)
     np.testing.assert_allclose(line.get_xdata(), lc1.time(i)[-5 * N:], rtol=REL)
@@ -371,7 +372,7 @@ def test_orbits_and_poincare_layout_titles_and_errors(lc1, failed):
 def test_spectrum_names_its_components(lc1):
     fig = P.plot_spectrum((lc1, 6000), max_labels=4)
     ax = fig.axes[0]
-    assert (ax.get_xlabel(), ax.get_ylabel()) == ("Frequency (Hz)", "Amplitude (µm)")
+    assert (ax.get_xlabel(), ax.get_ylabel()) == ("frequency (Hz)", "amplitude, 0-peak (µm)")
     spec = amplitude_spectrum(lc1.signal("y5")[lc1.index(6000)], N * 100.0)
     comps = named_components(spec, 100.0, *lc1.fn_ref_hz)
     want = [p.name for p in comps.peaks if p.name][:4]
@@ -387,9 +388,10 @@ def test_spectrum_names_its_components(lc1):
 def test_spectrum_from_spectrum_components_and_bad_inputs(lc1):
     x = lc1.signal("y5")[lc1.index(6000)]
     spec = amplitude_spectrum(x, N * 100.0)
-    fig = P.plot_spectrum(spec, fr_hz=100.0, fn_ref_hz=lc1.fn_ref_hz)
-    assert "fr" in [t.get_text() for t in fig.axes[0].texts]
     comps = named_components(spec, 100.0, *lc1.fn_ref_hz)
+    fig = P.plot_spectrum(spec, fr_hz=100.0, components=comps)
+    assert "fr" in [t.get_text() for t in fig.axes[0].texts]
+    assert not P.plot_spectrum(spec, fr_hz=100.0).axes[0].texts  # a bare spectrum: nothing named in plotting
     fig = P.plot_spectrum(comps)
     assert len(fig.axes[0].collections[0].get_segments()) >= len([p for p in comps.peaks if p.freq_hz <= 250])
     stack = amplitude_spectrum(lc1.signal("y5"), N * 100.0)
@@ -406,7 +408,7 @@ def test_equilibrium_locus_inside_the_circle_with_attitude(rig):
     locus = equilibrium_locus(rig, [500, 1000, 3000, 8000, 16000])
     fig = P.plot_equilibrium_locus(locus, attitude_at=3000)
     ax = fig.axes[0]
-    assert (ax.get_xlabel(), ax.get_ylabel(), ax.get_aspect()) == ("x / c (-)", "y / c (-)", 1.0)
+    assert (ax.get_xlabel(), ax.get_ylabel(), ax.get_aspect()) == ("x/c", "y/c", 1.0)
     curve = next(line for line in ax.lines if line.get_label() == "journal centre")
     x, y = curve.get_xdata(), curve.get_ydata()
     np.testing.assert_allclose(np.hypot(x, y), [e.eccentricity for e in locus], rtol=1e-9)
@@ -440,7 +442,7 @@ def test_regime_bands_one_row_per_label_and_consistent_colours(lc1):
             "LC1 rotorlib": lc1.regime_table()}
     fig = P.plot_regime_bands(rows)
     ax = fig.axes[0]
-    assert ax.get_xlabel() == "Speed (rev/min)"
+    assert ax.get_xlabel() == "speed (rev/min)"
     assert [t.get_text() for t in ax.get_yticklabels()] == list(rows)
     bands = _band_colours(ax)
     assert sorted(bands) == [0.0, 1.0, 2.0]
@@ -531,8 +533,9 @@ def test_saved_png_is_byte_identical_across_two_builds(lc1, tmp_path, build):
 _BUILD = """
 import sys
 from rotorlib import plots as P
+from rotorlib.examples import example_sweep
 from rotorlib.paperdata import table5
-s = P.example_sweep(failed_rpm=(3000,))
+s = example_sweep(failed_rpm=(3000,))
 for name, fig in [("map", P.plot_cascade_map(s, annotate_speeds=[5000])), ("wf", P.plot_cascade_waterfall(s)),
                   ("pp", P.plot_amplitude_frequency(s)), ("orbits", P.plot_orbits_and_poincare(s, [2000, 5000])),
                   ("bands", P.plot_regime_bands({"a": s, "b": table5(2, "experiment")}))]:
@@ -548,7 +551,7 @@ def test_saved_png_is_byte_identical_across_processes(tmp_path):
 
     for seed in ("1", "2"):
         env = {**os.environ, "PYTHONHASHSEED": seed, "MPLBACKEND": "Agg"}
-        subprocess.run([sys.executable, "-c", _BUILD, str(tmp_path / seed)], check=True, env=env, cwd=P.paths.REPO)
+        subprocess.run([sys.executable, "-c", _BUILD, str(tmp_path / seed)], check=True, env=env, cwd=paths.REPO)
     for name in ("map", "wf", "pp", "orbits", "bands"):
         assert (tmp_path / "1" / f"{name}.png").read_bytes() == (tmp_path / "2" / f"{name}.png").read_bytes(), name
 

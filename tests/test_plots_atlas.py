@@ -1,4 +1,4 @@
-"""Figures of a regime atlas (rotorlib.plots_atlas, issue #9), on the synthetic atlas ``example_atlas()``.
+"""Figures of a regime atlas (rotorlib.plots.atlas, issue #9), on the synthetic atlas ``example_atlas()``.
 
 Checked as a reader uses them: each cell of a category map has its category's house colour, at the right speed and
 phase; failed points carry a cross where they are; values are drawn in µm (one multiplication: compared to 1e-12
@@ -16,11 +16,19 @@ import numpy as np
 import pytest
 from matplotlib.collections import QuadMesh
 from matplotlib.colors import LogNorm, to_hex, to_rgb
-from rotorlib.plots_atlas import example_atlas, plot_category_map, plot_onsets, plot_quantity_map
 
 from rotorlib.atlas import onsets
 from rotorlib.errors import InputError
-from rotorlib.plots import CATEGORY_COLOURS, FAILED_LABEL, MODE_COLOURS, category_colour
+from rotorlib.examples import example_atlas
+from rotorlib.plots import (
+    CATEGORY_COLOURS,
+    FAILED_LABEL,
+    MODE_COLOURS,
+    category_colour,
+    plot_category_map,
+    plot_onsets,
+    plot_quantity_map,
+)
 from rotorlib.regimes import CATEGORIES
 
 
@@ -57,7 +65,7 @@ def test_category_map_colours_every_cell_and_marks_failed_points():
     assert coords[:, 0, 1].tolist() == [-45.0, 45.0, 135.0, 225.0]
     (cross,) = _crosses(ax)
     assert list(zip(cross.get_xdata(), cross.get_ydata(), strict=True)) == [(5000.0, 180.0)]
-    assert ax.get_xlabel() == "Speed (rev/min)" and ax.get_ylabel() == "Phase of disc 2's unbalance (deg)"
+    assert ax.get_xlabel() == "speed (rev/min)" and ax.get_ylabel() == "phase of disc 2's unbalance (deg)"
     assert [t.get_text() for t in ax.get_legend().get_texts()][-1] == FAILED_LABEL
     assert ax.get_title() == "t"
 
@@ -67,7 +75,7 @@ def test_magnitude_axis_scaled_by_a_reference():
     ds = ds.assign_coords(me_axis=("me_axis", [0.5e-4, 1e-4, 2e-4], {"units": "kg m"})).drop_vars("me")
     ds = ds.rename(me_axis="me")
     ax = plot_category_map(ds, "me", y_ref=1e-4).axes[0]
-    assert ax.get_ylabel() == "Unbalance of each disc / 0.0001 kg m"
+    assert ax.get_ylabel() == "me of each disc / 0.0001 kg m"
     assert _mesh(ax).get_coordinates()[:, 0, 1].tolist() == pytest.approx([0.25, 0.75, 1.5, 2.5])
 
 
@@ -79,7 +87,7 @@ def test_quantity_map_draws_metres_in_micrometres_on_a_log_scale():
     got = mesh.get_array()
     np.testing.assert_allclose(got.filled(np.nan), want, rtol=1e-12)
     assert np.ma.getmaskarray(got)[np.isnan(want)].all()  # the failed point: no value, and a cross
-    assert isinstance(mesh.norm, LogNorm) and fig.axes[1].get_ylabel() == "Journal y, peak-to-peak (µm)"
+    assert isinstance(mesh.norm, LogNorm) and fig.axes[1].get_ylabel() == "journal y, P-P amplitude (µm)"
     assert len(_crosses(fig.axes[0])) == 1
     assert [t.get_text() for t in fig.axes[0].get_legend().get_texts()] == ["no value", FAILED_LABEL]
 
@@ -88,7 +96,7 @@ def test_frequency_map_marks_the_natural_frequencies_on_the_colour_bar():
     ds = example_atlas()
     fig = plot_quantity_map(ds, "sub_hz", "phase_deg", no_value="no subsynchronous line")
     cbar = fig.axes[1]
-    assert cbar.get_ylabel() == "Strongest subsynchronous line (Hz)"
+    assert cbar.get_ylabel() == "strongest subsynchronous line (Hz)"
     assert [ln.get_ydata()[0] for ln in cbar.lines] == [28.5]  # fn2_ref 102 Hz is above the largest value
     assert not isinstance(_mesh(fig.axes[0]).norm, LogNorm)
     fig = plot_quantity_map(ds, "sub_hz", "phase_deg", vmax=110.0)
@@ -101,7 +109,7 @@ def test_onset_curves_plot_the_onsets():
     assert [ln.get_label() for ln in ax.lines] == ["whip onset, a", "whip onset, b"]
     np.testing.assert_array_equal(ax.lines[0].get_ydata(), o.whip_onset_rpm.values)
     assert ax.lines[0].get_marker() != ax.lines[1].get_marker()
-    assert ax.get_xlabel() == "Phase of disc 2's unbalance (deg)"
+    assert ax.get_xlabel() == "phase of disc 2's unbalance (deg)"
 
 
 @pytest.mark.parametrize("call, match", [
@@ -165,6 +173,6 @@ def test_a_clearance_axis_reads_in_micrometres():
     ds = example_atlas().rename({"phase_deg": "clearance"})
     ds = ds.assign_coords(clearance=("clearance", [50e-6, 60e-6, 70e-6], {"units": "m"}))
     ax = plot_category_map(ds, y="clearance").axes[0]
-    assert ax.get_ylabel() == "Journal clearance (µm)"
+    assert ax.get_ylabel() == "journal clearance (µm)"
     lo, hi = ax.get_ylim()
     assert 40 < lo < 50 and 70 < hi < 80

@@ -1,4 +1,4 @@
-"""Figures of periodic orbits and branches (rotorlib.plots_bifurcation, issue #16), checked as a reader uses them.
+"""Figures of periodic orbits and branches (rotorlib.plots.bifurcation, issue #16), checked as a reader uses them.
 
 On two small real branches (coarse, 32 steps per revolution: the figures, not the numbers, are under test): the
 rig's synchronous orbit under the first loading condition from 2,600 to 2,800 rev/min (it loses stability at a
@@ -18,7 +18,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
-from rotorlib.plots_bifurcation import (
+
+from rotorlib import load_rotor, loading_condition
+from rotorlib.continuation import continue_branch, self_excited_branch
+from rotorlib.errors import InputError
+from rotorlib.periodic import periodic_orbit
+from rotorlib.plots import MODE_COLOURS
+from rotorlib.plots.bifurcation import (
     EVENT_MARKERS,
     STABLE_STYLE,
     UNSTABLE_STYLE,
@@ -27,12 +33,6 @@ from rotorlib.plots_bifurcation import (
     plot_multipliers,
     plot_periodic_orbits,
 )
-
-from rotorlib import load_rotor, loading_condition
-from rotorlib.continuation import continue_branch, self_excited_branch
-from rotorlib.errors import InputError
-from rotorlib.periodic import periodic_orbit
-from rotorlib.plots import MODE_COLOURS
 
 STEPS = 32  # coarse: what is drawn is under test, not the orbits' accuracy
 
@@ -126,12 +126,12 @@ def test_the_legend_names_what_is_drawn(rig_branch, jeff_branch):
 
 def test_axes_state_their_units(rig_branch):
     ax = plot_branches(rig_branch, quantity="peak-to-peak", dof="y5").axes[0]
-    assert ax.get_xlabel() == "Speed (rev/min)" and ax.get_ylabel() == "Peak-to-peak y5 (um)"
+    assert ax.get_xlabel() == "speed (rev/min)" and ax.get_ylabel() == "P-P amplitude of y5 (µm)"
     # micrometres: one multiplication of the orbit's own peak-to-peak (m)
     ys = np.concatenate([ln.get_ydata()[(1 if k else 0):] for k, ln in enumerate(_branch_lines(ax))])
     np.testing.assert_allclose(ys, rig_branch.peak_to_peak("y5") * 1e6, rtol=1e-12)
     assert plot_branches(rig_branch, quantity="eccentricity").axes[0].get_ylabel() == \
-        "Largest eccentricity ratio e / c"
+        "largest eccentricity ratio e/c"
 
 
 def test_frequency_ratio_separates_a_self_excited_branch_and_panels_can_share_a_legend(jeff_branch):
@@ -141,7 +141,7 @@ def test_frequency_ratio_separates_a_self_excited_branch_and_panels_can_share_a_
     assert left.get_legend() is None and right.get_legend() is not None
     ys = np.concatenate([ln.get_ydata()[(1 if k else 0):] for k, ln in enumerate(_branch_lines(right))])
     np.testing.assert_allclose(ys, 1 / jeff_branch.periods_revs, rtol=1e-12)
-    assert right.get_ylabel() == "Orbit frequency / running frequency"
+    assert right.get_ylabel() == "orbit frequency / running frequency"
     # the Jeffcott rotor whirls at about half speed
     assert np.all(np.abs(ys - 0.5) < 0.05)
 
@@ -186,7 +186,7 @@ def test_orbits_are_drawn_over_the_clearance_in_their_stability(rig_branch):
     np.testing.assert_allclose(curves[0].get_xdata(), o_st.q[:, ix] / o_st.clearance_m, rtol=1e-12)
     np.testing.assert_allclose(curves[0].get_ydata(), o_st.q[:, iy] / o_st.clearance_m, rtol=1e-12)
     assert curves[1].get_label() == "2,800 rev/min (unstable)"
-    assert (ax.get_xlabel(), ax.get_ylabel()) == ("x / c", "y / c")
+    assert (ax.get_xlabel(), ax.get_ylabel()) == ("x/c", "y/c")
 
 
 def test_deviation_growth_draws_the_prediction_through_the_middle_point():
@@ -225,9 +225,8 @@ def test_bad_input_is_refused_with_one_message(rig_branch):
 def test_criticality_figure_draws_l1_the_switch_and_the_checks():
     """plot_criticality draws the l1 values given (not recomputed), one vertical line per switch at its value, the
     subcritical side shaded, and the second method's points on the curve (a cross where it disagrees)."""
-    from rotorlib.plots_bifurcation import plot_criticality
-
     from rotorlib.hopf import rigid_rotor_criticality
+    from rotorlib.plots import plot_criticality
 
     rc = rigid_rotor_criticality([0.1, 0.2, 0.4])
     fig = plot_criticality(rc, checks={0.1: "subcritical", 0.4: "supercritical", 0.2: "subcritical"})
