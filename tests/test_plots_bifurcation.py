@@ -1,4 +1,4 @@
-"""Figures of periodic orbits and branches (rotorlib.plots.bifurcation, issue #16), checked as a reader uses them.
+"""Figures of periodic orbits and branches (rotorlib.plots.bifurcation and .orbits, issue #16), as a reader reads them.
 
 On two small real branches (coarse, 32 steps per revolution: the figures, not the numbers, are under test): the
 rig's synchronous orbit under the first loading condition from 2,600 to 2,800 rev/min (it loses stability at a
@@ -23,16 +23,8 @@ from rotorlib import load_rotor, loading_condition
 from rotorlib.continuation import continue_branch, self_excited_branch
 from rotorlib.errors import InputError
 from rotorlib.periodic import periodic_orbit
-from rotorlib.plots import MODE_COLOURS
-from rotorlib.plots.bifurcation import (
-    EVENT_MARKERS,
-    STABLE_STYLE,
-    UNSTABLE_STYLE,
-    plot_branches,
-    plot_deviation_growth,
-    plot_multipliers,
-    plot_periodic_orbits,
-)
+from rotorlib.plots import MODE_COLOURS, plot_branches, plot_deviation_growth, plot_multipliers, plot_periodic_orbits
+from rotorlib.plots.bifurcation import EVENT_MARKERS, STABLE_STYLE, UNSTABLE_STYLE
 
 STEPS = 32  # coarse: what is drawn is under test, not the orbits' accuracy
 

@@ -26,16 +26,17 @@ Modules, by figure family
     :func:`plot_category_map`, :func:`plot_quantity_map`, :func:`plot_onsets`
 :mod:`~rotorlib.plots.stability`
     bearing coefficients, stability maps, the rigid rotor's chart, decay and growth, run-ups
-:mod:`~rotorlib.plots.bifurcation`
-    branches, multipliers, periodic orbits, deviation growth, criticality
+:mod:`~rotorlib.plots.bifurcation`, :mod:`~rotorlib.plots.orbits`
+    branches and multipliers; periodic orbits, deviation growth, criticality
 """
 
 from .amplitude import plot_amplitude_frequency
 from .atlas import plot_category_map, plot_onsets, plot_quantity_map
-from .bifurcation import plot_branches, plot_criticality, plot_deviation_growth, plot_multipliers, plot_periodic_orbits
+from .bifurcation import plot_branches, plot_multipliers
 from .cascade import plot_cascade_map, plot_cascade_waterfall
 from .modal import plot_campbell, plot_mode_shapes
 from .onespeed import plot_orbit, plot_orbits_and_poincare, plot_poincare, plot_waveform
+from .orbits import plot_criticality, plot_deviation_growth, plot_periodic_orbits
 from .regimes import plot_regime_bands
 from .spectrum import plot_spectrum
 from .stability import (

@@ -189,18 +189,7 @@ def plot_cascade_map(
     data = _rows(source, dof, speed_range, f_max_hz, df_hz, fn_ref_hz, where)
     picks = _annotated(source, data, annotate_speeds, where)
     fig, ax = new_axes(ax)
-    A = data.amplitude * UM_PER_M
-    top = float(np.nanmax(A)) if vmax_um is None else float(vmax_um)
-    if not top > 0:
-        raise InputError(f"{where}: the largest amplitude is {top:g} µm: allowed: a response with motion "
-                         "(or vmax_um > 0)")
-    if scale == "log":
-        if not decades > 0:
-            raise InputError(f"{where}: decades = {decades!r}: allowed: a number > 0")
-        norm = LogNorm(top / 10**decades, top)
-        A = np.where(np.isnan(A), np.nan, np.clip(A, top / 10**decades, None))
-    else:
-        norm = Normalize(0.0, top)
+    A, norm = _scaled(data.amplitude * UM_PER_M, scale, decades, vmax_um, where)
     x_edges, f_edges = cell_edges(data.speeds_rpm), cell_edges(data.freq_hz)
     f_top = float(data.freq_hz[-1])
     A, f_edges = _max_pool(A, f_edges, int(max_rows))
@@ -208,31 +197,13 @@ def plot_cascade_map(
     # a million quads: drawing time does not grow with the number of speeds
     mesh = ax.pcolorfast(x_edges, f_edges, np.ma.masked_invalid(A.T), norm=norm, cmap=cmap)
     s0, s1 = float(x_edges[0]), float(x_edges[-1])
-    for k in orders:
-        end = min(s1, 0.97 * f_top * 60 / k)
-        ax.plot([s0, s1], [k * s0 / 60, k * s1 / 60], "--", color="white", lw=0.8, alpha=0.6)
-        ax.annotate(_order_label(k) + (" (fr)" if k == 1 else ""), (end, k * end / 60), xytext=(-3, 3),
-                    textcoords="offset points", ha="right", va="bottom", fontsize=8, color="white",
-                    path_effects=DARK_HALO)
-    for j, f in enumerate(data.fn_ref_hz):
-        if f is not None and f <= f_top:
-            ax.axhline(f, ls=":", lw=1.1, color=MODE_COLOURS[j], alpha=0.9)
-            ax.annotate(f"fn{j + 1} {f:.3g} Hz", (s0, f), xytext=(3, 2), textcoords="offset points", fontsize=8,
-                        color=MODE_COLOURS[j], va="bottom", path_effects=HALO)
+    _map_lines(ax, data, orders, (s0, s1), f_top)
     failed = data.speeds_rpm[~data.ok]
-    for s in failed:
-        i = int(np.flatnonzero(data.speeds_rpm == s)[0])
+    for i in np.flatnonzero(~data.ok):  # an empty, cross-hatched column
         ax.axvspan(x_edges[i], x_edges[i + 1], facecolor="white", edgecolor="0.3", hatch="xxx", lw=0, zorder=1.5)
     failed_on_axis(ax, failed)
     for rec in picks:
-        s = rec.speed_rpm
-        comps = rec.components(data.dof, data.fn_ref_hz)
-        named = [p for p in comps.peaks if p.name is not None and p.freq_hz <= f_top][:max_labels]
-        ax.axvline(s, color="white", lw=0.6, alpha=0.6)
-        for p in named:
-            ax.plot([s], [p.freq_hz], "o", mfc="none", mec="white", ms=4, mew=1)
-            ax.annotate(p.name, (s, p.freq_hz), xytext=(4, 0), textcoords="offset points", fontsize=7,
-                        va="center", color="white", path_effects=DARK_HALO)
+        _map_names(ax, rec, data, f_top, max_labels)
     if colorbar:
         fig.colorbar(mesh, ax=ax, label=ZERO_PEAK_LABEL)
     ax.set_xlim(s0, s1)
@@ -244,6 +215,48 @@ def plot_cascade_map(
         ax.legend(loc="upper left", framealpha=0.9)
     ax.set_title(_title(title, data))
     return fig
+
+
+def _scaled(A: np.ndarray, scale: str, decades: float, vmax_um: float | None, where: str):
+    """Amplitudes (µm) and the colour norm of the map: log over ``decades`` below the top (lower values take the
+    lowest colour), or linear from 0."""
+    top = float(np.nanmax(A)) if vmax_um is None else float(vmax_um)
+    if not top > 0:
+        raise InputError(f"{where}: the largest amplitude is {top:g} µm: allowed: a response with motion "
+                         "(or vmax_um > 0)")
+    if scale == "linear":
+        return A, Normalize(0.0, top)
+    if not decades > 0:
+        raise InputError(f"{where}: decades = {decades!r}: allowed: a number > 0")
+    return np.where(np.isnan(A), np.nan, np.clip(A, top / 10**decades, None)), LogNorm(top / 10**decades, top)
+
+
+def _map_lines(ax: Axes, data: CascadeRows, orders: Sequence[float], span: tuple[float, float], f_top: float) -> None:
+    """The ``k x`` lines (dashed, white) and fn1, fn2 (dotted, in their modes' colours) on the map, labelled."""
+    s0, s1 = span
+    for k in orders:
+        end = min(s1, 0.97 * f_top * 60 / k)
+        ax.plot([s0, s1], [k * s0 / 60, k * s1 / 60], "--", color="white", lw=0.8, alpha=0.6)
+        ax.annotate(_order_label(k) + (" (fr)" if k == 1 else ""), (end, k * end / 60), xytext=(-3, 3),
+                    textcoords="offset points", ha="right", va="bottom", fontsize=8, color="white",
+                    path_effects=DARK_HALO)
+    for j, f in enumerate(data.fn_ref_hz):
+        if f is not None and f <= f_top:
+            ax.axhline(f, ls=":", lw=1.1, color=MODE_COLOURS[j], alpha=0.9)
+            ax.annotate(f"fn{j + 1} {f:.3g} Hz", (s0, f), xytext=(3, 2), textcoords="offset points", fontsize=8,
+                        color=MODE_COLOURS[j], va="bottom", path_effects=HALO)
+
+
+def _map_names(ax: Axes, rec: SpeedRecord, data: CascadeRows, f_top: float, max_labels: int) -> None:
+    """The ``max_labels`` strongest named lines of one speed, circled and written on the map."""
+    s = rec.speed_rpm
+    named = [p for p in rec.components(data.dof, data.fn_ref_hz).peaks
+             if p.name is not None and p.freq_hz <= f_top][:max_labels]
+    ax.axvline(s, color="white", lw=0.6, alpha=0.6)
+    for p in named:
+        ax.plot([s], [p.freq_hz], "o", mfc="none", mec="white", ms=4, mew=1)
+        ax.annotate(p.name, (s, p.freq_hz), xytext=(4, 0), textcoords="offset points", fontsize=7,
+                    va="center", color="white", path_effects=DARK_HALO)
 
 
 @styled

@@ -104,7 +104,7 @@ DECAYING_COLOUR = "#fdd0a2"
 
 def category_colour(category: str) -> str:
     """The colour of a regime category (:attr:`rotorlib.regimes.Regime.category`), as a hex string: the one rule of
-    every figure (regime bands here, atlas maps in :mod:`rotorlib.plots_atlas`).
+    every figure (regime bands here, atlas maps in :mod:`rotorlib.plots.atlas`).
 
     The paper's categories take :data:`CATEGORY_COLOURS`; ``decaying`` :data:`DECAYING_COLOUR`; a mode its number's
     colour (:data:`MODE_COLOURS`: mode k FW the k-th), a backward mode that colour half-way to white, and two modes
