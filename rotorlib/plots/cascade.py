@@ -306,9 +306,10 @@ def plot_cascade_waterfall(
     colour
         Colour of the spectra.
     clip_synchronous
-        Cut the spectra at 1.5 times the largest non-synchronous amplitude (at least a tenth of the largest), so
-        that the 1x line and its harmonics do not flatten the whirl lines (``_synchronous_clip``); the cut and the
-        largest amplitude are written in the corner. False: one scale up to the largest amplitude.
+        Cut the spectra at 1.5 times the non-synchronous amplitude reached at 90 % of the speeds (at least a tenth
+        of the largest amplitude), so that the 1x line and its harmonics do not flatten the whirl lines
+        (``_synchronous_clip``); the cut and the largest amplitude are written in the corner. False: one scale up to
+        the largest amplitude.
     title
         Axes title (default: the DOF).
 
@@ -386,16 +387,17 @@ fraction of fr: wider than a line's main lobe for 24 or more recorded revolution
 
 
 def _synchronous_clip(data: CascadeRows, A: np.ndarray) -> float:
-    """Height at which the waterfall cuts its spectra: 1.5 times the largest non-synchronous amplitude (bins farther
-    than :data:`SYNCHRONOUS_WIDTH` fr from every harmonic of fr), at least a tenth of the largest amplitude, at most
-    the largest. A display rule, like the colour scale of a map: the 1x line of a rotor near a critical speed is tens
-    of times the whirl lines, and on a common scale they would be flat."""
+    """Height at which the waterfall cuts its spectra: 1.5 times the 90th percentile over the drawn speeds of each
+    one's largest non-synchronous amplitude (bins farther than :data:`SYNCHRONOUS_WIDTH` fr from every harmonic of
+    fr; a percentile, so that one speed's transient does not set the scale), at least a tenth of the largest
+    amplitude, at most the largest. A display rule, like the colour scale of a map: the 1x line of a rotor near a
+    critical speed is tens of times its whirl lines, and on a common scale they would be flat."""
     fr = data.speeds_rpm[data.ok, None] / 60
     f = data.freq_hz[None, :]
     sync = np.abs(f - np.maximum(np.round(f / fr), 1) * fr) <= SYNCHRONOUS_WIDTH * fr
-    rest = np.where(sync, np.nan, A[data.ok])
+    rest = np.where(sync, 0.0, A[data.ok])
     full = float(np.nanmax(A))
-    other = float(np.nanmax(rest)) if np.isfinite(rest).any() else 0.0
+    other = float(np.percentile(rest.max(axis=1), 90)) if rest.size else 0.0
     return min(full, max(1.5 * other, 0.1 * full))
 
 
