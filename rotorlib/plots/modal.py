@@ -72,11 +72,13 @@ def plot_campbell(
         ax.plot(speeds, result.backward_hz[:, j], "--", color=c)
     top = max_hz if max_hz is not None else 1.05 * float(np.max(result.forward_hz[:, :k]))
     ax.plot(speeds, speeds / 60, ":", color="0.35", lw=1.2)
+    marked = set()  # the kinds of critical speed drawn: the legend names only those
     if critical_speeds:
         for whirl, face in (("FW", "k"), ("BW", "white")):
             for s in result.critical_speeds_rpm.get(whirl, []):
                 if s / 60 > top:
                     continue
+                marked.add(whirl)
                 ax.plot([s], [s / 60], "o", mfc=face, mec="k", ms=6, zorder=5)
                 if annotate:  # FW above left, BW below right: a close FW/BW pair stays readable
                     fw = whirl == "FW"
@@ -98,11 +100,8 @@ def plot_campbell(
         Line2D([], [], color="k", ls="--", label="BW"),
         Line2D([], [], color="0.35", ls=":", label="1x (speed / 60)"),
     ]
-    if critical_speeds:
-        handles += [
-            Line2D([], [], ls="", marker="o", mfc="k", mec="k", label="FW critical speed"),
-            Line2D([], [], ls="", marker="o", mfc="white", mec="k", label="BW critical speed"),
-        ]
+    handles += [Line2D([], [], ls="", marker="o", mfc=face, mec="k", label=f"{whirl} critical speed")
+                for whirl, face in (("FW", "k"), ("BW", "white")) if whirl in marked]
     place_legend(ax, handles, legend)
     if title:
         ax.set_title(title)
@@ -218,7 +217,8 @@ def plot_mode_shapes(
     ax.set_xlabel("axial position z (m)")
     ax.set_ylabel("normalised translation (-)")
     handles, _ = ax.get_legend_handles_labels()
-    handles.append(Line2D([], [], ls="", marker="^", color="k", ms=7, label="bearing"))
+    if supports:
+        handles.append(Line2D([], [], ls="", marker="^", color="k", ms=7, label="bearing"))
     place_legend(ax, handles, legend)
     ax.set_title(title or f"{model.kind.upper()}, {modal_result.speed_rpm:,.0f} rev/min")
     return fig
