@@ -1,4 +1,4 @@
-"""Notebook 01's figures (rotorlib.plots_derivation): each draws what its results hold, with the labels it says."""
+"""Notebook 01's figures (rotorlib.plots.derivation): each draws what its results hold, with the labels it says."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ from rotorlib import build_model, load_rotor
 from rotorlib.convergence import StepStudy
 from rotorlib.errors import InputError
 from rotorlib.film_checks import ocvirk_comparison
-from rotorlib.plots_derivation import (
+from rotorlib.plots.derivation import (
     plot_capone_vs_ocvirk,
     plot_matrix_structure,
     plot_newmark_convergence,

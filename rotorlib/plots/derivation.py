@@ -21,12 +21,12 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.ticker import NullLocator
 
-from .convergence import StepStudy
-from .errors import InputError
-from .film_checks import OcvirkComparison
-from .model import LinearModel
-from .plots import subplots
-from .verification import Dop853Comparison, LinearResponseCheck
+from ..convergence import StepStudy
+from ..errors import InputError
+from ..film_checks import OcvirkComparison
+from ..model import LinearModel
+from ..verification import Dop853Comparison, LinearResponseCheck
+from .style import subplots
 
 __all__ = [
     "plot_capone_vs_ocvirk",
