@@ -22,9 +22,10 @@ from rotorlib import plots as P
 from rotorlib.errors import InputError
 from rotorlib.examples import example_sweep
 from rotorlib.newmark import integrate
+from rotorlib.peaks import named_components
 from rotorlib.record import CascadeRows, SpeedRecord
 from rotorlib.regimes import classify
-from rotorlib.signal import amplitude_spectrum, cascade, named_components, poincare_points
+from rotorlib.signal import amplitude_spectrum, cascade, poincare_points
 from rotorlib.sweeps import sweep
 
 N = 64
@@ -158,7 +159,7 @@ def test_waterfall_cuts_the_synchronous_lines_so_the_whirl_shows():
 
 
 def test_regime_band_legend_names_only_what_is_in_sight():
-    from rotorlib.regimes import RegimeRow
+    from rotorlib.regime_tables import RegimeRow
 
     rows = [RegimeRow(1000.0, 2000.0, "synchronous", ("period-1",), ("fr",), 3, 500.0),
             RegimeRow(2500.0, 4000.0, "fn1", ("quasi-periodic",), ("fr", "fn1"), 4, 500.0),
