@@ -41,8 +41,9 @@ from _common import machine_load  # noqa: E402  (benchmarks/_common.py, beside t
 import rotorlib as rl  # noqa: E402
 import rotorlib.newmark as nm  # noqa: E402
 from rotorlib.bearings.short import capone_jacobian  # noqa: E402
+from rotorlib.paper.rig import loading_condition  # noqa: E402
 from rotorlib.reference import integrate_ivp  # noqa: E402
-from rotorlib.sweeps import loading_condition, sweep  # noqa: E402
+from rotorlib.sweeps import sweep  # noqa: E402
 
 TARGET_WALL_S = 10.0
 TARGET_RSS_MB = 1500.0

@@ -40,7 +40,7 @@ from _common import machine_load  # noqa: E402  (benchmarks/_common.py, beside t
 
 import rotorlib as rl  # noqa: E402
 from rotorlib.landmarks import landmarks  # noqa: E402
-from rotorlib.sweeps import loading_condition  # noqa: E402
+from rotorlib.paper.rig import loading_condition  # noqa: E402
 
 TARGET_WALL_S = 10.0
 FULL = {"start": 600.0, "stop": 15000.0, "step": 100.0, "steps_per_rev": 128}

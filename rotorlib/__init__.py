@@ -22,11 +22,12 @@ from .errors import ContactError, DivergenceError, InputError, RotorFileError, R
 from .modal import CampbellResult, ModalResult, campbell, damped_critical_speeds, modal
 from .model import LinearModel, build_model, rayleigh_coefficients
 from .newmark import integrate
+from .paper.rig import loading_condition
 from .periodic import PeriodicOrbit, periodic_orbit
 from .regimes import format_regime_table
 from .stability import threshold_speed
 from .statics import static_equilibrium
-from .sweeps import Sweep, loading_condition, sweep
+from .sweeps import Sweep, sweep
 
 __all__ = [
     "Branch",

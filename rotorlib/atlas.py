@@ -93,11 +93,12 @@ from .cache import (
 from .description import Rotor, rotor_from_plain
 from .errors import InputError, RotorlibError
 from .landmarks import involving, landmarks
+from .modal import named_at_rest
 from .newmark import CONTACT_ECCENTRICITY, NewmarkScheme
 from .parameters import apply, film_name, parameter
 from .regimes import CATEGORIES, DECAY_FRACTION, KINDS, Regime, RegimeRow
 from .signal import component_sort_key
-from .sweeps import MIN_REVOLUTIONS, Sweep, named_at_rest, sweep
+from .sweeps import MIN_REVOLUTIONS, Sweep, sweep
 
 __all__ = ["ENV_SCHEDULER", "RunReport", "Study", "category_names", "local_cluster", "onsets", "regime_table"]
 

@@ -189,7 +189,6 @@ def step_study(
     reference_steps: int = 1024,
     *,
     model: str = "lmm",
-    loading: int | None = None,
     revolutions: int = 100,
     discard: int = 200,
     node: int | None = None,
@@ -204,14 +203,15 @@ def step_study(
     Parameters
     ----------
     rotor
-        The description (its journal is the oil film).
+        The description (its journal is the oil film), its unbalances as given (the paper's loading conditions:
+        :func:`rotorlib.paper.rig.loading_condition`).
     speeds_rpm
         The speeds (rev/min).
     steps
         Step counts per revolution to judge.
     reference_steps
         The finer step count they are compared with (larger than every one of ``steps``).
-    model, loading, revolutions, discard
+    model, revolutions, discard
         As in :func:`rotorlib.sweeps.sweep` (``revolutions`` >= 24: the regime classifier needs them).
     node
         The journal whose orbit is judged: the node of one of the rotor's oil films (default: the only one).
@@ -227,7 +227,8 @@ def step_study(
     Examples
     --------
     >>> from rotorlib import load_rotor
-    >>> st = step_study(load_rotor("data/rig.toml"), [2000.0], steps=(32,), reference_steps=64, loading=1,
+    >>> from rotorlib.paper.rig import loading_condition
+    >>> st = step_study(loading_condition(load_rotor("data/rig.toml"), 1), [2000.0], steps=(32,), reference_steps=64,
     ...                 revolutions=24, discard=48)
     >>> st.categories(32), st.categories(64), bool(st.pp_error(32)[0] < 0.05)
     (['synchronous'], ['synchronous'], True)
@@ -255,7 +256,7 @@ def step_study(
     def run() -> StepStudy:
         pp, regs, newton, errors = {}, {}, {}, {}
         for n in (*steps, int(reference_steps)):
-            s = sweep(rotor, speeds, model=model, loading=loading, revolutions=revolutions, discard=discard,
+            s = sweep(rotor, speeds, model=model, revolutions=revolutions, discard=discard,
                       steps_per_rev=n, dofs=dofs, cache=False, progress=False)
             pp[n] = np.stack([s.peak_to_peak(d) for d in dofs], axis=1)
             regs[n] = s.regimes(j)
@@ -265,6 +266,6 @@ def step_study(
                          newton, errors)
 
     inputs = {"rotor": rotor.to_dict(), "speeds_rpm": speeds.tolist(), "steps": list(steps),
-              "reference_steps": int(reference_steps), "model": model, "loading": loading,
+              "reference_steps": int(reference_steps), "model": model,
               "revolutions": int(revolutions), "discard": int(discard), "node": j}
     return memoize("step_study", inputs, run, depends=__name__, cache=cache)

@@ -47,6 +47,7 @@ import numpy as np
 
 from .description import Rotor, load_rotor
 from .errors import InputError, RotorlibError
+from .modal import mode_references, named_at_rest, reference_frequencies
 from .newmark import TimeResult, integrate
 from .parameters import (
     PAPER_DEFAULT_SPEED_RPM,
@@ -59,7 +60,7 @@ from .parameters import (
 )
 from .regimes import ModeLine, Regime, classify
 from .signal import Components, Spectrum, amplitude_spectrum, find_peaks, name_peaks, named_components
-from .sweeps import Sweep, mode_references, named_at_rest, reference_frequencies, sweep
+from .sweeps import Sweep, sweep
 
 if TYPE_CHECKING:  # the numerics never import matplotlib
     from matplotlib.figure import Figure

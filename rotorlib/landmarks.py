@@ -33,6 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import checks
 from .errors import InputError
 from .regimes import CATEGORIES, Regime, RegimeRow, is_category
 from .signal import component_coefficients, component_sort_key, mask_runs
@@ -85,12 +86,9 @@ def involving(regime: Regime | str | None, what: str) -> bool:
 
 
 def _speeds(speeds_rpm: Sequence[float] | np.ndarray, n: int | None, where: str) -> np.ndarray:
-    try:
-        s = np.asarray(speeds_rpm, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError(f"{where}: speeds_rpm is not an array of numbers: allowed: speeds in rev/min") from None
-    if s.ndim != 1 or s.size == 0 or not np.all(np.isfinite(s)) or np.any(np.diff(s) <= 0):
-        raise InputError(f"{where}: speeds_rpm: allowed: a non-empty, strictly increasing 1-D sequence of speeds")
+    """Strictly increasing speeds (:func:`rotorlib.checks.speeds`), ``n`` of them when ``n`` is given (one per
+    value read off them)."""
+    s = checks.speeds(speeds_rpm, where, zero=True, increasing=True)
     if n is not None and n != s.size:
         raise InputError(f"{where}: {n} values for {s.size} speeds: allowed: one per speed")
     return s
@@ -436,7 +434,7 @@ def unstable_ranges(rows) -> list[tuple[float, float, tuple[str, ...]]]:
     """Speed ranges where a regime table is not synchronous: consecutive unstable rows merged.
 
     Works on our rows (:class:`rotorlib.regimes.RegimeRow`, from their first to their last computed speed) and on
-    the paper's (``rotorlib.paperdata.table5``, as printed). Rows of failed speeds (category ``"failed"``) end a
+    the paper's (``rotorlib.paper.data.table5``, as printed). Rows of failed speeds (category ``"failed"``) end a
     range without starting one.
 
     Returns
@@ -446,7 +444,7 @@ def unstable_ranges(rows) -> list[tuple[float, float, tuple[str, ...]]]:
 
     Examples
     --------
-    >>> from rotorlib.paperdata import table5
+    >>> from rotorlib.paper.data import table5
     >>> [(a, b) for a, b, _ in unstable_ranges(table5(1, "experiment"))]
     [(2800.0, 4453.0), (6914.0, 7615.0), (11952.0, 14064.0)]
     """
@@ -460,7 +458,7 @@ def unstable_ranges(rows) -> list[tuple[float, float, tuple[str, ...]]]:
                 lo, hi, cat = float(r["speed_from_rpm"]), float(r["speed_to_rpm"]), str(r["category"])
             except (KeyError, TypeError, ValueError):
                 raise InputError(f"unstable_ranges: row {k} lacks speed_from_rpm, speed_to_rpm or category: "
-                                 "allowed: RegimeRow rows or rows of rotorlib.paperdata.table5") from None
+                                 "allowed: RegimeRow rows or rows of rotorlib.paper.data.table5") from None
         if cat in ("synchronous", "failed"):
             if open_ is not None:
                 out.append((open_[0], open_[1], tuple(open_[2])))

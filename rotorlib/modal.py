@@ -44,6 +44,7 @@ from __future__ import annotations
 import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import scipy.linalg as sla
@@ -53,6 +54,8 @@ from . import checks
 from .description import Rotor
 from .errors import InputError, RotorlibWarning
 from .model import LinearModel, build_model
+from .regimes import ModeLine
+from .units import rpm_to_rad_s
 
 __all__ = [
     "JOURNALS",
@@ -60,10 +63,14 @@ __all__ = [
     "CriticalSpeed",
     "FilmsLeftOutWarning",
     "ModalResult",
+    "ModeReferences",
     "campbell",
     "damped_critical_speeds",
     "eigen",
     "modal",
+    "mode_references",
+    "named_at_rest",
+    "reference_frequencies",
     "rigid_body_motions",
 ]
 
@@ -279,7 +286,7 @@ def modal(
 
 def _modes(m: LinearModel, speed_rpm: float, K: np.ndarray, C: np.ndarray) -> ModalResult:
     """The modes of ``M q'' + (Omega J + C) q' + K q = 0`` (no checks: the matrices are the caller's)."""
-    omega = speed_rpm * np.pi / 30
+    omega = rpm_to_rad_s(speed_rpm)
     lam, vec = eigen(m.M, omega * m.J + C, K)
     # Rayleigh's beta K overdamps the stiff local modes (real eigenvalue pairs); spin couples their x and y
     # members into complex pairs with zeta within 1e-4 of 1. They are not vibration modes: keep zeta < 0.99.
@@ -483,3 +490,112 @@ def damped_critical_speeds(
         if k >= 0 and abs(f[k] - s / 60) <= 1e-6 * s / 60:
             out.append(CriticalSpeed(float(s), f"FW{k + 1}", float(zeta[k])))
     return out
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# The references a sweep names its lines by (rotorlib.sweeps.Sweep.regimes)
+# ---------------------------------------------------------------------------------------------------------------
+
+
+def named_at_rest(rotor: Rotor) -> bool:
+    """Whether a sweep of ``rotor`` names its motion by the paper's fn1 and fn2 at rest (``references="auto"``).
+
+    The rule of :meth:`rotorlib.sweeps.Sweep.reference_rule`, read off the description instead of a sweep's
+    record: one oil film with a constant spring stand-in (:func:`rotorlib.sweeps.sweep` records fn1 and fn2 at rest
+    for it); any other rotor is named by its own modes at each speed. The explorer and the atlas name their regimes
+    so.
+
+    Examples
+    --------
+    >>> from rotorlib import load_rotor
+    >>> named_at_rest(load_rotor("data/rig.toml")), named_at_rest(load_rotor("data/jeffcott_two_journals.toml"))
+    (True, False)
+    """
+    films = rotor.journals
+    return len(films) == 1 and films[0].spring is not None and not films[0].spring.tabulated
+
+
+def reference_frequencies(rotor: Rotor, model: str = "lmm") -> tuple[float, float]:
+    """``fn_ref_hz``, the paper's (fn1, fn2): the first two natural frequencies at rest, films as stand-ins (Hz).
+
+    Needs the stand-in (``spring``) of every film in the description; the rotor's own modes at speed, which need
+    none, are :func:`mode_references`.
+
+    Examples
+    --------
+    >>> from rotorlib import load_rotor
+    >>> [round(f, 1) for f in reference_frequencies(load_rotor("data/rig.toml"))]
+    [28.6, 104.9]
+    """
+    f = modal(rotor, 0.0, model=model, journal="spring").frequencies_hz
+    # at rest each lateral mode is an x/y pair: modes 1 and 2 are entries 0 and 2
+    return float(f[0]), float(f[2])
+
+
+@dataclass(frozen=True)
+class ModeReferences:
+    """The rotor's modes at each speed of a sweep (:func:`mode_references`): what ``"modes"`` naming reads.
+
+    Attributes
+    ----------
+    speeds_rpm : ndarray
+    eigenvalues : ndarray
+        ``(n_speeds, n_modes)`` complex eigenvalues (1/s) of the lowest underdamped modes, ascending in frequency;
+        NaN where a speed has fewer.
+    whirl : ndarray
+        ``(n_speeds, n_modes)`` whirl sense of each, ``"FW"``, ``"BW"``, ``"--"`` (``""`` where NaN).
+    """
+
+    speeds_rpm: np.ndarray
+    eigenvalues: np.ndarray
+    whirl: np.ndarray
+
+    @property
+    def frequencies_hz(self) -> np.ndarray:
+        """Damped natural frequencies (Hz)."""
+        return self.eigenvalues.imag / (2 * np.pi)
+
+    def at(self, i: int) -> list[ModeLine]:
+        """The modes at speed ``i``, each labelled by its number within its whirl sense: ``"mode 1 FW"``, ...
+
+        Examples
+        --------
+        >>> refs = ModeReferences(np.array([3000.0]), np.array([[-1 + 150j, -2 + 160j, -1 + 600j]]),
+        ...                       np.array([["BW", "FW", "FW"]], dtype=object))
+        >>> [(m.label, round(m.freq_hz, 1)) for m in refs.at(0)]
+        [('mode 1 BW', 23.9), ('mode 1 FW', 25.5), ('mode 2 FW', 95.5)]
+        """
+        seen: dict[str, int] = {}
+        out = []
+        for lam, w in zip(self.eigenvalues[i], self.whirl[i], strict=True):
+            if not np.isfinite(lam) or not w:
+                continue
+            seen[w] = seen.get(w, 0) + 1
+            out.append(ModeLine(f"mode {seen[w]} {w}", float(lam.imag / (2 * np.pi)), str(w), float(lam.real)))
+        return out
+
+    def to_plain(self) -> dict[str, Any]:
+        """JSON form (a memo key)."""
+        return {"speeds_rpm": self.speeds_rpm.tolist(), "re": np.real(self.eigenvalues).tolist(),
+                "im": np.imag(self.eigenvalues).tolist(), "whirl": [list(map(str, w)) for w in self.whirl]}
+
+
+def mode_references(rotor: Rotor, speeds_rpm, model: str = "lmm", n_modes: int = 8, *,
+                    cache: bool = True) -> ModeReferences:
+    """The rotor's own damped modes at each speed, every oil film linearised at that speed's static equilibrium.
+
+    The references of ``"modes"`` naming (:meth:`rotorlib.sweeps.Sweep.regimes`):
+    :func:`rotorlib.stability.stability_map`'s lowest ``n_modes`` underdamped modes, ascending in frequency,
+    forward/backward tagged. No stand-in is used.
+
+    Examples
+    --------
+    >>> from rotorlib import load_rotor
+    >>> refs = mode_references(load_rotor("data/rig.toml"), [12000], n_modes=4)
+    >>> [(m.label, round(m.freq_hz, 1)) for m in refs.at(0)][:2]
+    [('mode 1 BW', 26.1), ('mode 1 FW', 27.5)]
+    """
+    from .stability import stability_map  # stability builds on this module
+
+    sm = stability_map(rotor, speeds_rpm, model, n_modes, cache=cache)
+    return ModeReferences(np.asarray(sm.speeds_rpm, dtype=float), sm.eigenvalues, sm.whirl)

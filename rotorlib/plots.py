@@ -1967,7 +1967,7 @@ def plot_regime_bands(
 
     Examples
     --------
-    >>> from rotorlib.paperdata import table5
+    >>> from rotorlib.paper.data import table5
     >>> rows = {"LC1 experiment": table5(1, "experiment"), "LC1 paper sim.": table5(1, "simulation")}
     >>> fig = plot_regime_bands(rows)
     >>> ax = fig.axes[0]

@@ -577,7 +577,7 @@ def integrate_profiles(
         One :class:`SpeedProfile` per run.
     unbalanced
         Optional, one per run: a variant of the rotor whose unbalances replace the model's for that run (for
-        instance :func:`rotorlib.sweeps.loading_condition`); None keeps the model's. Only the unbalances are taken.
+        instance :func:`rotorlib.paper.rig.loading_condition`); None keeps the model's. Only the unbalances are taken.
     model, journal
         Discretisation and journal representation when ``rotor`` is a description.
     steps_per_rev
@@ -813,12 +813,9 @@ def integrate_profile(
     *,
     model: str = "lmm",
     journal: str = "oil",
-    loading: int | None = None,
     **kwargs: Any,
 ) -> RunResult:
     """Integrate one speed profile (see :func:`integrate_profiles` for the keywords); raise if it fails.
-
-    ``loading`` picks the paper's first or second loading condition (:func:`rotorlib.sweeps.loading_condition`).
 
     Examples
     --------
@@ -833,14 +830,8 @@ def integrate_profile(
     if not isinstance(profile, SpeedProfile):
         raise InputError(f"integrate_profile: profile = {profile!r:.60}: allowed: a SpeedProfile")
     checks.keywords(kwargs, integrate_profiles, "integrate_profile",
-                    taken=("rotor", "profiles", "unbalanced", "model", "journal"))
-    unb = None
-    if loading is not None:
-        from .sweeps import loading_condition
-
-        base = rotor.rotor if isinstance(rotor, LinearModel) else rotor
-        unb = [loading_condition(base, loading)]
-    res = integrate_profiles(rotor, [profile], unbalanced=unb, model=model, journal=journal, **kwargs)[0]
+                    taken=("rotor", "profiles", "model", "journal"))
+    res = integrate_profiles(rotor, [profile], model=model, journal=journal, **kwargs)[0]
     exc = res.exception()
     if exc is not None:
         raise exc

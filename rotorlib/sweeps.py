@@ -9,14 +9,14 @@ solver never returns a stale result.
 
 Naming the motion (:meth:`Sweep.regimes`) needs reference frequencies, chosen by ``references``:
 
-* ``"modes"``: the rotor's own modes at each running speed (:func:`mode_references`: the damped natural frequencies
-  of the rotor with every oil film linearised at that speed's static equilibrium, forward/backward tagged, any
-  number of them). Each non-synchronous line is named by the nearest mode of its whirl sense ("mode 1 FW"), and a
-  line that decays over the record is a ``"decaying"`` transient, never a whirl
+* ``"modes"``: the rotor's own modes at each running speed (:func:`rotorlib.modal.mode_references`: the damped
+  natural frequencies of the rotor with every oil film linearised at that speed's static equilibrium,
+  forward/backward tagged, any number of them). Each non-synchronous line is named by the nearest mode of its
+  whirl sense ("mode 1 FW"), and a line that decays over the record is a ``"decaying"`` transient, never a whirl
   (:func:`rotorlib.regimes.classify`).
 * ``"at-rest"``: the paper's fn1 and fn2, the first two natural frequencies at rest with every film replaced by the
-  linear stand-in its description gives (:func:`reference_frequencies`), and the paper's categories ``fn1``,
-  ``fn2``, ``fn1+fn2``, ``other`` (Table 5).
+  linear stand-in its description gives (:func:`rotorlib.modal.reference_frequencies`), and the paper's
+  categories ``fn1``, ``fn2``, ``fn1+fn2``, ``other`` (Table 5).
 * ``"auto"`` (the default), an explicit rule: ``"at-rest"`` for a rotor with **one** oil film whose description
   gives its spring stand-in (``data/rig.toml`` and ``data/case2_muszynska.toml``: the paper's own convention, Sect.
   4, fn1 and fn2 of the rotor with the right bearing as a spring, so that every regime table, landmark and Table 5
@@ -43,72 +43,22 @@ from . import checks
 from .cache import atomic_save_npz, cache_path, enabled, input_key, memoize, read_entry, source_key, write_entry
 from .description import Rotor
 from .errors import InputError
+from .modal import ModeReferences, mode_references, reference_frequencies
 from .model import build_model
 from .newmark import CONTACT_ECCENTRICITY, OFFSET, NewmarkScheme, _check_common, _initial_states, integrate_batch
-from .regimes import ModeLine, Regime, RegimeRow, classify, regime_table
+from .regimes import Regime, RegimeRow, classify, regime_table
+from .settings import PROTOCOL
 from .signal import Cascade, cascade, peak_to_peak
+from .units import rpm_to_rad_s
 
-__all__ = ["LOADING_CONDITIONS", "MIN_REVOLUTIONS", "REFERENCES", "ModeReferences", "Sweep", "loading_condition",
-           "mode_references", "named_at_rest", "reference_frequencies", "require_two_disc_rotor", "sweep"]
+__all__ = ["MIN_REVOLUTIONS", "REFERENCES", "Sweep", "sweep"]
 
 # Spectra and Poincare sections need this many recorded revolutions: a resolution of fr/16 still separates
 # half-speed whirl (0.42-0.5 fr) from fr by 8 bins, and 16 Poincare points test a period up to 5 (the classifier
 # needs 3 points per class; Sweep.regimes lowers its n_max to revolutions // 3 when the record is short).
 MIN_REVOLUTIONS = 16
-# Sect. 4 and Fig. 9: phases of the unbalances of discs 1 and 2 (deg); magnitudes u1 = u2 from the description
-LOADING_CONDITIONS = {1: (0.0, 0.0), 2: (0.0, 180.0)}
 # what Sweep.regimes names lines by (module docstring)
 REFERENCES = ("auto", "modes", "at-rest")
-
-
-def require_two_disc_rotor(rotor: Rotor, who: str) -> Rotor:
-    """Return ``rotor`` if it is shaped like the paper's rig (a journal bearing, two disc unbalances); else raise.
-
-    The studies over the phase between the two disc unbalances (:mod:`rotorlib.atlas`, :mod:`rotorlib.explorer`)
-    need that shape; ``who`` names the caller in the error.
-
-    Examples
-    --------
-    >>> from rotorlib import load_rotor
-    >>> try:
-    ...     require_two_disc_rotor(load_rotor("data/case1_friswell.toml"), "Study")
-    ... except InputError as err:
-    ...     print(str(err).split(": allowed")[0])
-    Study: Case 1: Friswell et al. (2010) Example 5.9.1 has 0 unbalances and no journal bearing
-    """
-    if not isinstance(rotor, Rotor):
-        raise InputError(f"{who}: got {type(rotor).__name__}: allowed: a Rotor (rotorlib.load_rotor)")
-    films = len(rotor.journals)
-    if films != 1 or len(rotor.unbalances) != 2:
-        journals = "no journal bearing" if not films else "a journal bearing" if films == 1 else f"{films} oil films"
-        raise InputError(f"{who}: {rotor.name} has {len(rotor.unbalances)} unbalances and {journals}: allowed: a "
-                         "rotor with a journal bearing and two disc unbalances (the paper's rig: one oil film)")
-    return rotor
-
-
-def loading_condition(rotor: Rotor, condition: int, me: float | None = None) -> Rotor:
-    """The rotor under the paper's first (in-phase) or second (out-of-phase) loading condition (Sect. 4, Fig. 9).
-
-    The conditions are the rig's: they set the phases of its two disc unbalances. Any other rotor (other than one
-    film and two unbalances) is refused; its unbalances are set with :meth:`rotorlib.description.Rotor.with_unbalance`.
-
-    Examples
-    --------
-    >>> from rotorlib import load_rotor
-    >>> [u.phase_deg for u in loading_condition(load_rotor("data/rig.toml"), 2).unbalances]
-    [0.0, 180.0]
-    """
-    checks.rotor(rotor, "loading_condition", model=False)
-    if condition not in LOADING_CONDITIONS:
-        raise InputError(f"loading condition {condition!r}: allowed: {sorted(LOADING_CONDITIONS)}")
-    films = len(rotor.journals)
-    if films != 1 or len(rotor.unbalances) != 2:
-        raise InputError(f"loading condition {condition}: {rotor.name} has {len(rotor.unbalances)} unbalances and "
-                         f"{films} oil film{'s' if films != 1 else ''}: allowed: the paper's rig (one journal "
-                         "bearing, two disc unbalances); set another rotor's unbalances with "
-                         "rotor.with_unbalance(me, phase_deg)")
-    mes = tuple(u.me for u in rotor.unbalances) if me is None else me
-    return rotor.with_unbalance(mes, LOADING_CONDITIONS[condition])
 
 
 @dataclass
@@ -174,7 +124,7 @@ class Sweep:
         i = checks.positive_int(i, "Sweep.time", "i", low=0)
         if i >= len(self.speeds_rpm):
             raise InputError(f"Sweep.time: i = {i}: allowed: a speed index 0..{len(self.speeds_rpm) - 1}")
-        omega = self.speeds_rpm[i] * np.pi / 30
+        omega = rpm_to_rad_s(self.speeds_rpm[i])
         return 2 * np.pi * (self.discard + np.arange(self.q.shape[1]) / self.steps_per_rev) / omega
 
     def index(self, speed_rpm: float) -> int:
@@ -276,7 +226,8 @@ class Sweep:
         return "at-rest" if paper and all(np.isfinite(self.fn_ref_hz)) else "modes"
 
     def mode_references(self, n_modes: int = 8, *, cache: bool = True) -> ModeReferences:
-        """The recorded rotor's modes at each swept speed, films linearised there (:func:`mode_references`)."""
+        """The recorded rotor's modes at each swept speed, films linearised there
+        (:func:`rotorlib.modal.mode_references`)."""
         from .description import rotor_from_plain
 
         if self.inputs.get("model") not in ("lmm", "fem"):
@@ -297,7 +248,7 @@ class Sweep:
             return references
         if not (isinstance(references, str) and references in REFERENCES):
             raise InputError(f"Sweep.regimes: references = {references!r:.60}: allowed: one of {', '.join(REFERENCES)} "
-                             "or a ModeReferences (rotorlib.sweeps.mode_references)")
+                             "or a ModeReferences (rotorlib.modal.mode_references)")
         rule = self.reference_rule() if references == "auto" else references
         if rule == "at-rest":
             if not all(np.isfinite(self.fn_ref_hz)):
@@ -496,10 +447,9 @@ def sweep(
     speeds_rpm,
     *,
     model: str = "lmm",
-    loading: int | None = None,
-    revolutions: int = 100,
-    discard: int = 200,
-    steps_per_rev: int = 128,
+    revolutions: int = PROTOCOL.revolutions,
+    discard: int = PROTOCOL.discard,
+    steps_per_rev: int = PROTOCOL.steps_per_rev,
     dofs: tuple[str, ...] | None = None,
     gamma: float = 0.0,
     initial_offset: tuple[float, float] = (0.0, 0.0),
@@ -512,18 +462,17 @@ def sweep(
     Parameters
     ----------
     rotor
-        The description (its oil films are integrated with their nonlinear forces). Its unbalances are used as
-        given unless ``loading`` picks one of the paper's loading conditions.
+        The description (its oil films are integrated with their nonlinear forces), its unbalances as given: the
+        paper's loading conditions are :func:`rotorlib.paper.rig.loading_condition` (``sweep(loading_condition(rig,
+        1), ...)``), another rotor's unbalances are set with ``rotor.with_unbalance``.
     speeds_rpm
         Speeds (rev/min), each > 0; a list, an array, or ``range(600, 15001, 50)``.
     model : {"lmm", "fem"}
-    loading : {1, 2, None}
-        The paper's first (in-phase) or second (out-of-phase) loading condition (:func:`loading_condition`; the
-        rig's only: another rotor's unbalances are set with ``rotor.with_unbalance``).
     revolutions, discard
-        Recorded revolutions (>= MIN_REVOLUTIONS) and discarded transient revolutions (whole numbers).
+        Recorded revolutions (>= MIN_REVOLUTIONS) and discarded transient revolutions (whole numbers; defaults
+        :data:`rotorlib.settings.PROTOCOL`'s).
     steps_per_rev
-        Newmark steps per revolution.
+        Newmark steps per revolution (default :data:`rotorlib.settings.PROTOCOL`'s).
     dofs
         Recorded DOFs, default every film's and every unbalanced node's translations (``x5, y5, x3, y3, x4, y4``
         for the rig).
@@ -556,28 +505,9 @@ def sweep(
     >>> s.q.shape, s.dofs
     ((2, 1024, 6), ('x5', 'y5', 'x3', 'y3', 'x4', 'y4'))
     """
-    checks.rotor(rotor, "sweep", model=False)
-    if not rotor.journals:
-        raise InputError(f"sweep: {rotor.name} has no journal bearing: allowed: a rotor with a [journal] table "
-                         "(a sweep integrates the oil film; modal or rotorlib.response need none)")
-    # numbers only here ("3000" would convert); _check_common says what is wrong with their values
-    speeds = np.atleast_1d(checks.real_array(list(speeds_rpm) if isinstance(speeds_rpm, range) else speeds_rpm,
-                                             "sweep", "speeds_rpm"))
-    checks.choice(model, ("lmm", "fem"), "sweep", "model")
-    checks.finite(gamma, "sweep", "gamma", allowed="gamma >= 0")
-    contact_eccentricity = checks.contact_eccentricity(contact_eccentricity, "sweep")
-    initial_offset = checks.pair(initial_offset, "sweep", "initial_offset", allowed=OFFSET)
-    if dofs is not None:
-        dofs = checks.text_sequence(dofs, "sweep", "dofs", allowed="DOF labels such as ('x5', 'y5')")
-    if not isinstance(revolutions, int | np.integer) or revolutions < MIN_REVOLUTIONS:
-        raise InputError(f"revolutions = {revolutions!r}: allowed: a whole number >= {MIN_REVOLUTIONS} "
-                         "(the spectra and Poincare sections need them)")
-    # checked before any work (static equilibria, model): an empty or bad list gets its own message, with the index
-    _check_common(speeds, steps_per_rev, revolutions, discard, "sweep")
-    checks.fits_in_memory(len(speeds) * revolutions * steps_per_rev * (len(dofs) if dofs else 6), "sweep",
-                          f"{len(speeds)} speeds x {revolutions!r} revolutions x {steps_per_rev!r} steps")
-    if loading is not None:
-        rotor = loading_condition(rotor, loading)
+    speeds, initial_offset, contact_eccentricity = _checked(rotor, speeds_rpm, model, revolutions, discard,
+                                                            steps_per_rev, dofs, gamma, initial_offset,
+                                                            contact_eccentricity)
     m = build_model(rotor, model, "oil")
     if dofs is None:
         nodes = [j.node for j in rotor.journals] + [u.node for u in rotor.unbalances]
@@ -585,7 +515,6 @@ def sweep(
     dofs = tuple(dofs)
     for d in dofs:
         m.dof(d)  # raises a clear error for a DOF that does not exist
-    scheme = NewmarkScheme(gamma)
     inputs = {
         "code": source_key(__name__),
         "rotor": rotor.to_dict(),
@@ -612,140 +541,70 @@ def sweep(
 
     init = _initial_states(m, speeds, "static", initial_offset)
     show = progress if progress is not None else len(speeds) >= 50
-    chunks = _chunks(len(speeds))
-    parts = []
+    q, status, newton, errors = _integrate(m, speeds, int(revolutions), int(steps_per_rev), discard, dofs,
+                                           NewmarkScheme(gamma), init, contact_eccentricity, show)
+    stand_ins = all(j.spring is not None and not j.spring.tabulated for j in rotor.journals)
+    fn_ref_hz = reference_frequencies(rotor, model) if stand_ins else (float("nan"), float("nan"))
+    out = Sweep(speeds, dofs, q, int(steps_per_rev), int(revolutions), int(discard), status, errors, newton,
+                inputs, fn_ref_hz)
+    out.stored = write_entry(path, out.save)
+    return out
+
+
+def _checked(rotor: Rotor, speeds_rpm: Any, model: str, revolutions: Any, discard: Any, steps_per_rev: Any,
+             dofs: Any, gamma: Any, initial_offset: Any, contact_eccentricity: Any
+             ) -> tuple[np.ndarray, tuple[float, float], float]:
+    """:func:`sweep`'s arguments checked before any work (static equilibria, model): the speeds as an array, the
+    offset and the contact eccentricity as numbers; an empty or bad list gets its own message, with the index."""
+    checks.rotor(rotor, "sweep", model=False)
+    if not rotor.journals:
+        raise InputError(f"sweep: {rotor.name} has no journal bearing: allowed: a rotor with a [journal] table "
+                         "(a sweep integrates the oil film; modal or rotorlib.response need none)")
+    # numbers only here ("3000" would convert); _check_common says what is wrong with their values
+    speeds = np.atleast_1d(checks.real_array(list(speeds_rpm) if isinstance(speeds_rpm, range) else speeds_rpm,
+                                             "sweep", "speeds_rpm"))
+    checks.choice(model, ("lmm", "fem"), "sweep", "model")
+    checks.finite(gamma, "sweep", "gamma", allowed="gamma >= 0")
+    contact_eccentricity = checks.contact_eccentricity(contact_eccentricity, "sweep")
+    initial_offset = checks.pair(initial_offset, "sweep", "initial_offset", allowed=OFFSET)
+    if dofs is not None:
+        dofs = checks.text_sequence(dofs, "sweep", "dofs", allowed="DOF labels such as ('x5', 'y5')")
+    if not isinstance(revolutions, int | np.integer) or revolutions < MIN_REVOLUTIONS:
+        raise InputError(f"revolutions = {revolutions!r}: allowed: a whole number >= {MIN_REVOLUTIONS} "
+                         "(the spectra and Poincare sections need them)")
+    _check_common(speeds, steps_per_rev, revolutions, discard, "sweep")
+    checks.fits_in_memory(len(speeds) * revolutions * steps_per_rev * (len(dofs) if dofs else 6), "sweep",
+                          f"{len(speeds)} speeds x {revolutions!r} revolutions x {steps_per_rev!r} steps")
+    return speeds, initial_offset, contact_eccentricity
+
+
+def _integrate(m: Any, speeds: np.ndarray, revolutions: int, steps_per_rev: int, discard: int,
+               dofs: tuple[str, ...], scheme: NewmarkScheme, init: Any, contact_eccentricity: float, show: bool
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict[float, str]]:
+    """Integrate every speed in chunks (:func:`rotorlib.newmark.integrate_batch`): the record ``q`` (speed x
+    sample x DOF), each speed's status and mean Newton iterations, and the one-line error of each failed speed."""
     bar = None
     if show:
         from tqdm import tqdm
 
         bar = tqdm(total=len(speeds), unit="speed", desc="sweep", leave=False)
     # one result array, written chunk by chunk by the kernel (no concatenation); velocities are not kept
-    q = np.empty((len(speeds), int(revolutions) * int(steps_per_rev), len(dofs)))
-    for sl in chunks:
+    q = np.empty((len(speeds), revolutions * steps_per_rev, len(dofs)))
+    parts = []
+    for sl in _chunks(len(speeds)):
         parts.append(integrate_batch(m, speeds[sl], revolutions, steps_per_rev, discard, dofs, scheme, init[sl],
                                      contact_eccentricity, velocities=False, out=q[sl]))
         if bar is not None:
             bar.update(sl.stop - sl.start)
     if bar is not None:
         bar.close()
-    status = np.concatenate([p.status for p in parts])
-    newton = np.concatenate([p.newton_mean for p in parts])
     errors = {}
     for p in parts:
         for i in range(len(p.speeds_rpm)):
             err = p.error(i)
             if err is not None:
                 errors[float(p.speeds_rpm[i])] = str(err)
-    stand_ins = all(j.spring is not None and not j.spring.tabulated for j in rotor.journals)
-    fn_ref = reference_frequencies(rotor, model) if stand_ins else (float("nan"), float("nan"))
-    out = Sweep(speeds, dofs, q, int(steps_per_rev), int(revolutions), int(discard), status, errors, newton,
-                inputs, fn_ref)
-    out.stored = write_entry(path, out.save)
-    return out
-
-
-def named_at_rest(rotor: Rotor) -> bool:
-    """Whether a sweep of ``rotor`` names its motion by the paper's fn1 and fn2 at rest (``references="auto"``).
-
-    The rule of :meth:`Sweep.reference_rule`, read off the description instead of a sweep's record: one oil film
-    with a constant spring stand-in (:func:`sweep` records fn1 and fn2 at rest for it); any other rotor is named by
-    its own modes at each speed. The explorer and the atlas name their regimes so.
-
-    Examples
-    --------
-    >>> from rotorlib import load_rotor
-    >>> named_at_rest(load_rotor("data/rig.toml")), named_at_rest(load_rotor("data/jeffcott_two_journals.toml"))
-    (True, False)
-    """
-    films = rotor.journals
-    return len(films) == 1 and films[0].spring is not None and not films[0].spring.tabulated
-
-
-def reference_frequencies(rotor: Rotor, model: str = "lmm") -> tuple[float, float]:
-    """The paper's fn1 and fn2: first two natural frequencies at rest with every film as its spring stand-in (Hz).
-
-    Needs the stand-in (``spring``) of every film in the description; the rotor's own modes at speed, which need
-    none, are :func:`mode_references`.
-
-    Examples
-    --------
-    >>> from rotorlib import load_rotor
-    >>> [round(f, 1) for f in reference_frequencies(load_rotor("data/rig.toml"))]
-    [28.6, 104.9]
-    """
-    from .modal import modal
-
-    f = modal(rotor, 0.0, model=model, journal="spring").frequencies_hz
-    # at rest each lateral mode is an x/y pair: modes 1 and 2 are entries 0 and 2
-    return float(f[0]), float(f[2])
-
-
-@dataclass(frozen=True)
-class ModeReferences:
-    """The rotor's modes at each speed of a sweep (:func:`mode_references`): what ``"modes"`` naming reads.
-
-    Attributes
-    ----------
-    speeds_rpm : ndarray
-    eigenvalues : ndarray
-        ``(n_speeds, n_modes)`` complex eigenvalues (1/s) of the lowest underdamped modes, ascending in frequency;
-        NaN where a speed has fewer.
-    whirl : ndarray
-        ``(n_speeds, n_modes)`` whirl sense of each, ``"FW"``, ``"BW"``, ``"--"`` (``""`` where NaN).
-    """
-
-    speeds_rpm: np.ndarray
-    eigenvalues: np.ndarray
-    whirl: np.ndarray
-
-    @property
-    def frequencies_hz(self) -> np.ndarray:
-        """Damped natural frequencies (Hz)."""
-        return self.eigenvalues.imag / (2 * np.pi)
-
-    def at(self, i: int) -> list[ModeLine]:
-        """The modes at speed ``i``, each labelled by its number within its whirl sense: ``"mode 1 FW"``, ...
-
-        Examples
-        --------
-        >>> refs = ModeReferences(np.array([3000.0]), np.array([[-1 + 150j, -2 + 160j, -1 + 600j]]),
-        ...                       np.array([["BW", "FW", "FW"]], dtype=object))
-        >>> [(m.label, round(m.freq_hz, 1)) for m in refs.at(0)]
-        [('mode 1 BW', 23.9), ('mode 1 FW', 25.5), ('mode 2 FW', 95.5)]
-        """
-        seen: dict[str, int] = {}
-        out = []
-        for lam, w in zip(self.eigenvalues[i], self.whirl[i], strict=True):
-            if not np.isfinite(lam) or not w:
-                continue
-            seen[w] = seen.get(w, 0) + 1
-            out.append(ModeLine(f"mode {seen[w]} {w}", float(lam.imag / (2 * np.pi)), str(w), float(lam.real)))
-        return out
-
-    def to_plain(self) -> dict[str, Any]:
-        """JSON form (a memo key)."""
-        return {"speeds_rpm": self.speeds_rpm.tolist(), "re": np.real(self.eigenvalues).tolist(),
-                "im": np.imag(self.eigenvalues).tolist(), "whirl": [list(map(str, w)) for w in self.whirl]}
-
-
-def mode_references(rotor: Rotor, speeds_rpm, model: str = "lmm", n_modes: int = 8, *,
-                    cache: bool = True) -> ModeReferences:
-    """The rotor's own damped modes at each speed, every oil film linearised at that speed's static equilibrium.
-
-    The references of ``"modes"`` naming (:meth:`Sweep.regimes`): :func:`rotorlib.stability.stability_map`'s
-    lowest ``n_modes`` underdamped modes, ascending in frequency, forward/backward tagged. No stand-in is used.
-
-    Examples
-    --------
-    >>> from rotorlib import load_rotor
-    >>> refs = mode_references(load_rotor("data/rig.toml"), [12000], n_modes=4)
-    >>> [(m.label, round(m.freq_hz, 1)) for m in refs.at(0)][:2]
-    [('mode 1 BW', 26.1), ('mode 1 FW', 27.5)]
-    """
-    from .stability import stability_map
-
-    sm = stability_map(rotor, speeds_rpm, model, n_modes, cache=cache)
-    return ModeReferences(np.asarray(sm.speeds_rpm, dtype=float), sm.eigenvalues, sm.whirl)
+    return q, np.concatenate([p.status for p in parts]), np.concatenate([p.newton_mean for p in parts]), errors
 
 
 def _chunks(n: int, target: int = 24) -> list[slice]:

@@ -3,7 +3,7 @@
 * naming by the rotor's own modes at the running speed: a gyroscopically stiffened disc's whirl, which sits at its
   forward mode at speed and far from its frequency at rest, is named by that mode (the paper's at-rest references
   name it "fn2": the issue's complaint); the modes come from the films linearised at each speed
-  (:func:`rotorlib.sweeps.mode_references` equals :func:`rotorlib.stability.linear_stability`, a second path);
+  (:func:`rotorlib.modal.mode_references` equals :func:`rotorlib.stability.linear_stability`, a second path);
 * a decaying transient is never named whirl: a 25 Hz line decaying at -1 1/s is ``"decaying"`` with its rate
   measured, the same line growing at +0.5 1/s is the mode's whirl;
 * the rig is unchanged: its categories equal those of the base commit 5d3f1a8, and the rule that keeps it on the
@@ -28,10 +28,12 @@ import rotorlib.sweeps as sweeps_module
 from rotorlib import load_rotor
 from rotorlib.errors import InputError
 from rotorlib.landmarks import involving, landmarks
+from rotorlib.modal import ModeReferences, mode_references
+from rotorlib.paper.rig import loading_condition
 from rotorlib.plots import example_sweep
 from rotorlib.regimes import DECAY_FRACTION, ModeLine, classify, format_regime_table
 from rotorlib.stability import linear_stability
-from rotorlib.sweeps import ModeReferences, Sweep, loading_condition, mode_references, sweep
+from rotorlib.sweeps import Sweep, sweep
 
 N, R = 128, 100
 
@@ -191,7 +193,7 @@ def test_the_paper_naming_keeps_its_name_and_shows_the_rate():
 
 # Provenance: categories of `Sweep.regimes(5)` at the base commit 5d3f1a8 (its `Sweep.regimes()` raised KeyError
 # 'journal' on a fresh sweep: Rotor.to_dict holds "journals"; node 5 given explicitly classifies the same orbit),
-# on `sweep(rig, np.arange(600, 16001, 200), loading=lc, revolutions=100, discard=200)`, notebooks 05/06 at
+# on `sweep(loading_condition(rig, lc), np.arange(600, 16001, 200), revolutions=100, discard=200)`, notebooks 05/06 at
 # QUICK resolution, run on 2026-12-19. Each speed starts from its own equilibrium, so these speeds alone give the
 # same records. At this commit the whole 78-speed sweeps of both conditions give the base's categories and
 # features at every speed.
@@ -204,7 +206,8 @@ BASE = {
 @pytest.fixture(scope="module")
 def rig_sweeps():
     rig = load_rotor("data/rig.toml")
-    return {lc: sweep(rig, sorted(BASE[lc]), loading=lc, revolutions=100, discard=200, cache=False) for lc in BASE}
+    return {lc: sweep(loading_condition(rig, lc), sorted(BASE[lc]), revolutions=100, discard=200, cache=False)
+            for lc in BASE}
 
 
 @pytest.mark.parametrize("lc", sorted(BASE))
@@ -249,8 +252,6 @@ def test_loading_conditions_are_the_rigs_only():
     jeffcott = load_rotor("data/jeffcott_two_journals.toml")
     with pytest.raises(InputError, match=r"1 unbalances and 2 oil films: allowed: the paper's rig .*with_unbalance"):
         loading_condition(jeffcott, 1)
-    with pytest.raises(InputError, match="with_unbalance"):
-        sweep(jeffcott, [3000.0], loading=2, cache=False)
 
 
 def test_a_sweep_of_several_films_records_every_film_by_default(monkeypatch):
@@ -332,7 +333,6 @@ def test_jeffcott_sweep_onset_agrees_with_its_linear_threshold(jeffcott_sweep):
     assert len(cross) == 1 and abs(cross[0] - th.speed_rpm) / th.speed_rpm < 0.005  # measured 0.05 %
     # and below the threshold the measured decay is the linear mode's: at 4,300 rev/min -0.15 1/s against its real
     # part -0.18 1/s (the whole record's rate: the transient still holds other components early on)
-    from rotorlib.sweeps import mode_references
 
     i = sw.index(4300.0)
     (m1,) = [m for m in mode_references(rotor, [4300.0]).at(0) if m.label == "mode 1 FW"]

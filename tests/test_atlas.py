@@ -40,8 +40,10 @@ from rotorlib.atlas import Study, category_names, onsets, regime_table
 from rotorlib.description import rotor_from_plain
 from rotorlib.errors import CacheWarning, InputError, RotorlibError
 from rotorlib.landmarks import landmarks
+from rotorlib.modal import mode_references
+from rotorlib.paper.rig import loading_condition
 from rotorlib.regimes import CATEGORIES, KINDS, is_category
-from rotorlib.sweeps import mode_references, sweep
+from rotorlib.sweeps import sweep
 
 SPEEDS = [2000.0, 3000.0, 5000.0]
 TINY = {"revolutions": 32, "discard": 16, "steps_per_rev": 64}
@@ -233,7 +235,7 @@ def test_local_cluster_atlas_matches_direct_sweeps_and_loading_conditions(rig, t
         line = ds.sel(phase_deg=phase)
         _assert_line_matches(line, _direct(rig, phase))
         # the edges are the paper's loading conditions: the tables of notebooks 05 and 06
-        lc = sweep(rig, SPEEDS, loading=condition, **TINY, cache=False, progress=False)
+        lc = sweep(loading_condition(rig, condition), SPEEDS, **TINY, cache=False, progress=False)
         assert regime_table(ds, phase_deg=phase) == lc.regime_table()
         # and their onsets are the sweep's landmarks (its regimes: no failed speed here)
         assert atlas._line_categories(line) == [r.category for r in lc.regimes()]

@@ -1,7 +1,7 @@
 """Inferred geometry: the stored values still follow from their inference and meet their targets.
 
 The paper's Figs. 1a and 5 (the geometry of the rig and of Case 2) are missing, so
-rotorlib.calibrate infers the section lengths (and Case 2's equivalent diameter) from what the paper
+rotorlib.paper.calibrate infers the section lengths (and Case 2's equivalent diameter) from what the paper
 states. These tests rerun the inference and compare with the stored, rounded values, so an edited
 TOML or a changed model cannot drift silently; and they check the stored geometry against the
 paper's frequencies: the rig's 28.6 and 105 Hz (Sect. 2, journal replaced by the left bearing) and
@@ -16,14 +16,14 @@ import numpy as np
 import pytest
 
 from rotorlib import load_rotor, modal
-from rotorlib.calibrate import (
+from rotorlib.model import build_model, undamped_frequencies
+from rotorlib.paper.calibrate import (
     CASE2_TABLE4_LMM_HZ,
     RIG_TARGET_HZ,
     calibrate_case2,
     calibrate_rig,
     shaft_diameter_from_point,
 )
-from rotorlib.model import build_model, undamped_frequencies
 
 RIG = load_rotor("data/rig.toml")
 CASE2 = load_rotor("data/case2_muszynska.toml")

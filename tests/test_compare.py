@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from rotorlib.compare import agreement, intervals
 from rotorlib.errors import InputError
+from rotorlib.paper.table5 import agreement, intervals
 from rotorlib.regimes import RegimeRow
 
 

@@ -14,6 +14,7 @@ import pytest
 import rotorlib as rl
 from rotorlib.convergence import StepStudy, step_study
 from rotorlib.errors import InputError
+from rotorlib.paper.rig import loading_condition
 from rotorlib.regimes import Regime
 from rotorlib.sweeps import sweep
 
@@ -23,13 +24,13 @@ def study(rig):
     # 2,000 rev/min: synchronous (period-1); 6,000 rev/min: first-mode whip. Short records keep the test fast:
     # 48 discarded revolutions settle the synchronous orbit (its transient decays within ~50), 24 recorded are the
     # least the regime classifier takes.
-    return step_study(rig, [2000.0, 6000.0], steps=(32, 64, 128), reference_steps=256, loading=1, revolutions=24,
-                      discard=48)
+    return step_study(loading_condition(rig, 1), [2000.0, 6000.0], steps=(32, 64, 128), reference_steps=256,
+                      revolutions=24, discard=48)
 
 
 def test_numbers_are_the_sweeps_own(rig, study):
-    s = sweep(rig, [2000.0, 6000.0], loading=1, revolutions=24, discard=48, steps_per_rev=64, dofs=("x5", "y5"),
-              cache=False, progress=False)
+    s = sweep(loading_condition(rig, 1), [2000.0, 6000.0], revolutions=24, discard=48, steps_per_rev=64,
+              dofs=("x5", "y5"), cache=False, progress=False)
     np.testing.assert_array_equal(study.peak_to_peak[64][:, 0], s.peak_to_peak("x5"))
     np.testing.assert_array_equal(study.peak_to_peak[64][:, 1], s.peak_to_peak("y5"))
     assert [r.category for r in s.regimes()] == study.categories(64)

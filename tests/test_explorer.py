@@ -32,9 +32,11 @@ from rotorlib.explorer import (
     compute_state,
     explorer_figure,
 )
+from rotorlib.modal import mode_references, reference_frequencies
+from rotorlib.paper.rig import loading_condition
 from rotorlib.regimes import classify
 from rotorlib.signal import amplitude_spectrum, named_components
-from rotorlib.sweeps import loading_condition, mode_references, reference_frequencies, sweep
+from rotorlib.sweeps import sweep
 
 RUN = {"revolutions": 30, "discard": 20, "steps_per_rev": 64}
 DOFS = ("x5", "y5", "x3", "y3", "x4", "y4")

@@ -9,6 +9,7 @@ from rotorlib import build_model, capone_jacobian, load_rotor, modal, static_equ
 from rotorlib.bearings.short import sigma_of
 from rotorlib.errors import InputError
 from rotorlib.growth import DECAYING, crossings, decay_ratio, growing_categories, growth_rates, mode_growth_rates
+from rotorlib.paper.rig import loading_condition
 from rotorlib.plots import example_sweep
 
 
@@ -169,7 +170,7 @@ def test_a_chaotic_whip_keeps_its_spread_while_its_fitted_rate_is_negative():
     # has no trend to find in chaotic motion; its slope, -3.5 1/s, extrapolated over the 1.28 s record, is a decay
     # of almost two decades. Bounds: a factor 2 on either side of the measured values, so that only a change of
     # verdict fails.
-    sw = sweep(load_rotor("data/rig.toml"), [4680.0], loading=1, cache=False, progress=False)
+    sw = sweep(loading_condition(load_rotor("data/rig.toml"), 1), [4680.0], cache=False, progress=False)
     (regime,) = sw.regimes()
     assert regime.category == "fn1" and regime.kind == "chaotic"
     ratio = decay_ratio(sw)[0]

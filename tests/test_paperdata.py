@@ -1,4 +1,4 @@
-"""The transcription of the paper's numbers (data/paper) and its loader (rotorlib.paperdata).
+"""The transcription of the paper's numbers (data/paper) and its loader (rotorlib.paper.data).
 
 These tests check shape, units and internal consistency of the transcription, and spot-check
 values that the paper states twice (a speed in rev/min and in Hz, a Table 5 boundary that the text
@@ -17,18 +17,18 @@ from collections import Counter
 import pytest
 
 from rotorlib import load_rotor
-from rotorlib import paperdata as pd
 from rotorlib.errors import InputError
-from rotorlib.paperdata import paper_table, paper_tables, paper_value, table5
+from rotorlib.paper import data as pd
+from rotorlib.paper.data import paper_table, paper_tables, paper_value, table5
 
 HEADERS = {
     "table1_rig": ["parameter", "value", "unit", "source", "note"],
     "table3_case2": ["parameter", "value", "unit", "source", "note"],
     "table2_case1": ["mode", "branch", "speed_rpm", "model", "frequency_hz", "source", "note"],
     "table4_case2": ["mode", "branch", "speed_rpm", "model", "frequency_hz", "source", "note"],
-    "table5_simulation": ["loading_condition", "speed_from_rpm", "speed_to_rpm", "from_inclusive",
+    "table5_simulation": ["loading", "speed_from_rpm", "speed_to_rpm", "from_inclusive",
                           "to_inclusive", "features", "synchronous", "category", "source", "note"],
-    "table5_experiment": ["loading_condition", "speed_from_rpm", "speed_to_rpm", "from_inclusive",
+    "table5_experiment": ["loading", "speed_from_rpm", "speed_to_rpm", "from_inclusive",
                           "to_inclusive", "features", "synchronous", "category", "source", "note"],
     "text_speeds": ["case_or_condition", "quantity", "value", "unit", "kind", "source", "note"],
 }
@@ -77,7 +77,7 @@ def test_loader_types():
     assert type(t2["frequency_hz"]) is float
     t5 = table5(1, "simulation")[0]
     assert type(t5["speed_from_rpm"]) is int and type(t5["from_inclusive"]) is bool
-    assert type(t5["synchronous"]) is bool and type(t5["loading_condition"]) is int
+    assert type(t5["synchronous"]) is bool and type(t5["loading"]) is int
     assert type(paper_table("text_speeds")[0]["value"]) is float
     assert type(paper_table("table1_rig")[0]["value"]) is float
 
@@ -125,7 +125,7 @@ def scratch_paper_data(tmp_path, monkeypatch):
 
 
 def test_a_bad_cell_names_file_line_column_and_value(scratch_paper_data):
-    text = "loading_condition,synchronous,source\n1,yes,Table 5\n"
+    text = "loading,synchronous,source\n1,yes,Table 5\n"
     (scratch_paper_data / "t.csv").write_text(text)
     with pytest.raises(InputError) as err:
         paper_table("t")
@@ -297,11 +297,11 @@ def test_table5_features_category_and_synchronous_flag(kind):
 
 def test_table5_typos_are_recorded():
     sim = table5(1, "simulation") + table5(2, "simulation")
-    notes = {(r["loading_condition"], r["speed_from_rpm"]): r["note"] for r in sim}
+    notes = {(r["loading"], r["speed_from_rpm"]): r["note"] for r in sim}
     assert "stray 'C'" in notes[1, 2730]
     assert "stray '8'" in notes[2, 2890]
     assert "'f_n1, f_n1" in notes[2, 9280] and "'f_r, f_r'" in notes[2, 9280]
-    row = next(r for r in sim if (r["loading_condition"], r["speed_from_rpm"]) == (2, 9280))
+    row = next(r for r in sim if (r["loading"], r["speed_from_rpm"]) == (2, 9280))
     assert row["features"] == "fn1; fr-3fn1; fr-2fn1; fr-fn1; fr; fr+fn1; fr+2fn1"
 
 

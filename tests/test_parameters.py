@@ -16,8 +16,8 @@ import pytest
 
 import rotorlib as rl
 from rotorlib.errors import InputError, RotorFileError, ValidityWarning
+from rotorlib.modal import named_at_rest
 from rotorlib.parameters import PAPER_SPEED_RANGE, aliases, apply, parameter, parameters, speed_range
-from rotorlib.sweeps import named_at_rest
 
 JEFFCOTT_NAMES = ["speed", "unbalance[1].me", "unbalance[1].phase_deg",
                   "journal[A].clearance", "journal[A].viscosity", "journal[A].length",
@@ -116,7 +116,7 @@ def test_aliases_set_every_value_they_stand_for(rig, jeffcott):
     # the phase of disc 2 from disc 1: relative to disc 1's angle, whatever it is
     turned = rig.with_unbalance(1.1838e-4, (30.0, 30.0))
     assert [u.phase_deg for u in apply(turned, {"phase_deg": 180.0}).unbalances] == [30.0, 210.0]
-    assert apply(rig, {"phase_deg": 180.0}) == rl.sweeps.loading_condition(rig, 2)
+    assert apply(rig, {"phase_deg": 180.0}) == rl.loading_condition(rig, 2)
     # the bearing[...] spelling is journal[...]
     assert apply(jeffcott, {"bearing[B].viscosity": 0.03}) == apply(jeffcott, {"journal[B].viscosity": 0.03})
 

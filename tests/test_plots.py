@@ -26,7 +26,7 @@ import rotorlib as rl
 from rotorlib import plots as P
 from rotorlib.errors import InputError
 from rotorlib.newmark import integrate
-from rotorlib.paperdata import table5
+from rotorlib.paper.data import table5
 from rotorlib.regimes import RegimeRow
 from rotorlib.response import unbalance_response
 from rotorlib.signal import Cascade, amplitude_spectrum, named_components
@@ -41,12 +41,12 @@ REL = 1e-12  # m -> µm is one multiplication: only float rounding separates plo
 
 @pytest.fixture(scope="module")
 def lc1(rig):
-    return sweep(rig, SPEEDS, loading=1, revolutions=24, discard=100, steps_per_rev=N, cache=False)
+    return sweep(rl.loading_condition(rig, 1), SPEEDS, revolutions=24, discard=100, steps_per_rev=N, cache=False)
 
 
 @pytest.fixture(scope="module")
 def lc2(rig):
-    return sweep(rig, SPEEDS, loading=2, revolutions=24, discard=100, steps_per_rev=N, cache=False)
+    return sweep(rl.loading_condition(rig, 2), SPEEDS, revolutions=24, discard=100, steps_per_rev=N, cache=False)
 
 
 @pytest.fixture(scope="module")
@@ -531,7 +531,7 @@ def test_saved_png_is_byte_identical_across_two_builds(lc1, tmp_path, build):
 _BUILD = """
 import sys
 from rotorlib import plots as P
-from rotorlib.paperdata import table5
+from rotorlib.paper.data import table5
 s = P.example_sweep(failed_rpm=(3000,))
 for name, fig in [("map", P.plot_cascade_map(s, annotate_speeds=[5000])), ("wf", P.plot_cascade_waterfall(s)),
                   ("pp", P.plot_amplitude_frequency(s)), ("orbits", P.plot_orbits_and_poincare(s, [2000, 5000])),

@@ -3,7 +3,7 @@
 The rig (``data/rig.toml``) is swept under both loading conditions over 600-16,000 rev/min every 100 rev/min
 with the paper's 200 discarded + 100 recorded revolutions of 128 steps: the notebooks 05 and 06 run the same at
 50 rev/min (and 200 in CI's QUICK mode); 100 rev/min keeps this file to seconds while every boundary stays within
-one step. The paper's values come from ``rotorlib.paperdata``; the tolerances are the issue's, and each test says
+one step. The paper's values come from ``rotorlib.paper.data``; the tolerances are the issue's, and each test says
 why it is the tolerance it is. The sweeps run uncached, so that the tests exercise the code, not a stored result.
 
 What "ours" is where it differs from the paper (notebook 05 explains it): the whirl at 2,800 rev/min is exactly
@@ -17,9 +17,9 @@ import numpy as np
 import pytest
 
 from rotorlib import loading_condition, sweep
-from rotorlib.compare import agreement
 from rotorlib.landmarks import landmarks
-from rotorlib.paperdata import paper_value, table5
+from rotorlib.paper.data import paper_value, table5
+from rotorlib.paper.table5 import agreement
 from rotorlib.response import unbalance_response
 
 SPEEDS = np.arange(600, 16000 + 1, 100)
@@ -29,7 +29,7 @@ DISCARD, RECORD = 200, 100
 
 
 def _run(rig, lc):
-    sw = sweep(rig, SPEEDS, loading=lc, revolutions=RECORD, discard=DISCARD, cache=False, progress=False)
+    sw = sweep(loading_condition(rig, lc), SPEEDS, revolutions=RECORD, discard=DISCARD, cache=False, progress=False)
     assert sw.ok.all(), sw.errors
     regs = sw.regimes()
     return sw, regs, landmarks(sw.speeds_rpm, regs)
@@ -112,7 +112,7 @@ def test_lc1_poincare_classification_at_the_constant_speeds(rig):
     """
     speeds = [paper_value("lc1_sim", f"constant_speed_{k}") for k in (1, 2, 3)]
     assert speeds == [2800, 4400, 6000]
-    pts = sweep(rig, speeds, loading=1, revolutions=400, discard=DISCARD, cache=False, progress=False)
+    pts = sweep(loading_condition(rig, 1), speeds, revolutions=400, discard=DISCARD, cache=False, progress=False)
     r28, r44, r60 = pts.regimes()
     assert (r28.kind, r28.period, r28.category) == ("period-n", 2, "fn1")
     assert r28.sub_ratio == pytest.approx(0.5, abs=1e-6)

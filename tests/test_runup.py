@@ -20,9 +20,9 @@ import rotorlib as rl
 from rotorlib.errors import ContactError, DivergenceError, InputError
 from rotorlib.filmstep import wall_limit as _wall_limit
 from rotorlib.newmark import CONTACT_ECCENTRICITY, integrate
+from rotorlib.paper.rig import loading_condition
 from rotorlib.runup import SpeedProfile, integrate_profile, integrate_profiles, spectrogram, whip_speeds
 from rotorlib.stability import threshold_speed
-from rotorlib.sweeps import loading_condition
 
 C = 0.3e-3  # rig clearance (m)
 
@@ -231,7 +231,7 @@ def test_rig_whip_hysteresis_on_run_up_and_run_down(rig):
     onset above 9,000, offset below 4,000, hysteresis above 5,000 rev/min, every interval reported consistent.
     """
     th = threshold_speed(rig).speed_rpm
-    r = integrate_profile(rig, SpeedProfile.up_down(3000, 11500, 400), loading=1, sample_rate_hz=1000.0)
+    r = integrate_profile(loading_condition(rig, 1), SpeedProfile.up_down(3000, 11500, 400), sample_rate_hz=1000.0)
     w = whip_speeds(r.spectrogram(window_s=1.0, hop_s=0.25), 28.6, threshold=0.01 * C)
     assert 9000 < w.onset_rpm < 11500
     assert 3000 < w.offset_rpm < 4000 < th

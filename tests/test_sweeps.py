@@ -28,7 +28,8 @@ from rotorlib import paths
 from rotorlib.cache import cache_path, input_key
 from rotorlib.errors import InputError
 from rotorlib.newmark import CONTACT_ECCENTRICITY, integrate
-from rotorlib.sweeps import MIN_REVOLUTIONS, Sweep, loading_condition, sweep
+from rotorlib.paper.rig import loading_condition
+from rotorlib.sweeps import MIN_REVOLUTIONS, Sweep, sweep
 
 C = 0.3e-3  # rig clearance (m)
 TINY = {"revolutions": 16, "discard": 2, "steps_per_rev": 64}
@@ -77,7 +78,7 @@ def _variants(rig):
         ("one speed added", rig, [2000.0, 3000.0, 4000.0], {}),
         ("unbalance magnitude", rig.with_unbalance(2 * me, 0.0), BASE_SPEEDS, {}),
         ("unbalance phase", rig.with_unbalance(me, (0.0, 90.0)), BASE_SPEEDS, {}),
-        ("loading condition 2", rig, BASE_SPEEDS, {"loading": 2}),
+        ("loading condition 2", loading_condition(rig, 2), BASE_SPEEDS, {}),
         ("journal clearance", rig.with_journal(clearance=0.25e-3), BASE_SPEEDS, {}),
         ("journal viscosity", rig.with_journal(viscosity=0.05), BASE_SPEEDS, {}),
         ("steps per revolution", rig, BASE_SPEEDS, {"steps_per_rev": 96}),
@@ -136,10 +137,11 @@ def test_unchanged_inputs_hit_the_cache_bit_identical(rig, cache_dir):
     first = sweep(rig, range(2000, 3001, 1000), **TINY)
     assert not first.from_cache
     # the same inputs, spelled differently: a list, an array, ints; the first loading condition is the rig's own
-    # unbalance (in phase), so loading=1 is the same rotor
-    for speeds, kw in [([2000.0, 3000.0], {}), (np.array([2000, 3000]), {}), ([2000, 3000], {"loading": 1})]:
-        s = sweep(rig, speeds, **(TINY | kw))
-        assert s.from_cache, (speeds, kw)
+    # unbalance (in phase), so loading_condition(rig, 1) is the same rotor
+    for rotor, speeds in [(rig, [2000.0, 3000.0]), (rig, np.array([2000, 3000])),
+                          (loading_condition(rig, 1), [2000, 3000])]:
+        s = sweep(rotor, speeds, **TINY)
+        assert s.from_cache, speeds
         _assert_same_sweep(s, first)
     assert len(_files(cache_dir)) == 1
     # cache=False recomputes and writes nothing; the numbers are the same
@@ -285,7 +287,6 @@ def test_chunking_does_not_change_the_result(rig, monkeypatch):
         ([2000.0], {"contact_eccentricity": 1.5}, r"contact_eccentricity = 1.5: allowed: 0 < value <= 1"),
         ([2000.0], {"gamma": -0.1}, r"gamma = -0.1: allowed: gamma >= 0"),
         ([2000.0], {"model": "beam"}, r"model = 'beam': allowed: one of"),
-        ([2000.0], {"loading": 3}, r"loading condition 3: allowed: \[1, 2\]"),
     ],
 )
 def test_bad_inputs_get_clear_errors(rig, cache_dir, speeds, kwargs, text):
@@ -351,7 +352,7 @@ def test_default_limit_never_trips_on_the_rig_at_the_notebooks_settings(rig, loa
     # the speeds where the rig's journal comes closest to the wall in the notebooks' sweeps (200 discarded + 100
     # recorded revolutions at 128 steps, 600-16,000 rev/min, measured every 5 rev/min around the peaks; the comment
     # at rotorlib.newmark.CONTACT_ECCENTRICITY): the default sweep runs through...
-    s = sweep(rig, [speed], loading=loading, cache=False)
+    s = sweep(loading_condition(rig, loading), [speed], cache=False)
     assert s.ok.all() and not s.errors
     # ...and its largest e/c over the whole run (the transient too) is the measured one, 0.04 of c below the limit.
     # 1e-4: a transient peak of a settled, non-chaotic run; round-off moves it by far less
@@ -425,7 +426,7 @@ def test_merge_refuses_sweeps_that_differ_in_more_than_their_speeds(rig):
     with pytest.raises(InputError, match="differs from sweep 0 in revolutions"):
         Sweep.merge(a, sweep(rig, [3000.0], cache=False, **{**TINY, "revolutions": 17}))
     with pytest.raises(InputError, match="differs from sweep 0 in rotor"):
-        Sweep.merge(a, sweep(rig, [3000.0], loading=2, cache=False, **TINY))
+        Sweep.merge(a, sweep(loading_condition(rig, 2), [3000.0], cache=False, **TINY))
     with pytest.raises(InputError, match="no sweep given"):
         Sweep.merge()
     with pytest.raises(InputError, match="not all arguments are Sweeps"):

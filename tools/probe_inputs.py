@@ -615,7 +615,6 @@ def argument_probes() -> Iterator[Probe]:
     yield Probe("args", "sweep: rotor without a journal", lambda fx: _quick_sweep(fx, rotor=fx.case1), "error",
                 ("journal",))
     yield from _choice_probes("sweep", "model", lambda fx, v: _quick_sweep(fx, model=v))
-    yield from _choice_probes("sweep", "loading", lambda fx, v: _quick_sweep(fx, loading=v), bad=(3, "1", 0, 1.5))
     yield from _int_probes("sweep", "revolutions", lambda fx, v: _quick_sweep(fx, revolutions=v),
                            bad=(8, 16.0, "16", None))
     yield from _int_probes("sweep", "discard", lambda fx, v: _quick_sweep(fx, discard=v), bad=(-1, 0.5, "0", None))
@@ -677,7 +676,7 @@ def argument_probes() -> Iterator[Probe]:
     yield Probe("args", "Sweep.merge(1, 2)", lambda fx: rl.Sweep.merge(1, 2), "error", ("Sweep",))
 
     # loading_condition, variants
-    yield from _choice_probes("loading_condition", "condition", lambda fx, v: rl.loading_condition(fx.rig, v),
+    yield from _choice_probes("loading_condition", "loading", lambda fx, v: rl.loading_condition(fx.rig, v),
                               bad=(3, "1", None, 1.5))
     yield Probe("args", "loading_condition: rotor None", lambda fx: rl.loading_condition(None, 1), "error", ("rotor",))
     for what, me, ph in (("me a string", "1e-4", 0.0), ("me None", None, 0.0), ("phase a dict", 1e-4, {"a": 1}),
@@ -854,8 +853,6 @@ def argument_probes() -> Iterator[Probe]:
             args = {"rotor": fx.rig, "profiles": [prof], "steps_per_rev": 64, "sample_rate_hz": 1000.0} | kw
             return runup.integrate_profiles(**args)
         yield Probe("args", f"runup.integrate_profiles: {what}", call, "error", names)
-    yield Probe("args", "runup.integrate_profile: loading 3",
-                lambda fx: runup.integrate_profile(fx.rig, prof, loading=3, steps_per_rev=64), "error", ("loading",))
     yield Probe("args", "runup.integrate_profile: an unknown keyword",
                 lambda fx: runup.integrate_profile(fx.rig, prof, step_per_rev=64), "error", ("step_per_rev",))
     yield Probe("args", "runup.integrate_profile: profile None",

@@ -14,8 +14,8 @@ import functools
 from collections.abc import Callable
 from typing import Any
 
-from .errors import InputError
-from .paths import PAPER_DATA
+from ..errors import InputError
+from ..paths import PAPER_DATA
 
 __all__ = ["paper_table", "paper_tables", "paper_value", "table5"]
 
@@ -32,7 +32,7 @@ def _bool(text: str) -> bool:
 _CONVERT: dict[str, Callable[[str], Any]] = {
     "mode": int,
     "speed_rpm": int,
-    "loading_condition": int,
+    "loading": int,
     "speed_from_rpm": int,
     "speed_to_rpm": int,
     "frequency_hz": float,
@@ -100,7 +100,7 @@ def paper_table(name: str) -> list[dict[str, Any]]:
     -------
     list of dict
         One dict per row, keyed by column, in file order. ``mode``, ``speed_rpm``,
-        ``loading_condition``, ``speed_from_rpm`` and ``speed_to_rpm`` are int; ``frequency_hz`` and
+        ``loading``, ``speed_from_rpm`` and ``speed_to_rpm`` are int; ``frequency_hz`` and
         ``value`` float; ``from_inclusive``, ``to_inclusive`` and ``synchronous`` bool; every other
         column a string. The dicts are fresh copies.
 
@@ -180,12 +180,12 @@ def paper_value(case_or_condition: str, quantity: str) -> float:
     )
 
 
-def table5(loading_condition: int, kind: str) -> list[dict[str, Any]]:
+def table5(loading: int, kind: str) -> list[dict[str, Any]]:
     """Table 5's speed ranges and frequency features for one loading condition and kind.
 
     Parameters
     ----------
-    loading_condition
+    loading
         1 (in-phase disc unbalances) or 2 (out of phase), Fig. 9.
     kind
         ``"simulation"`` or ``"experiment"``.
@@ -210,11 +210,11 @@ def table5(loading_condition: int, kind: str) -> list[dict[str, Any]]:
     >>> table5(3, "simulation")
     Traceback (most recent call last):
     ...
-    rotorlib.errors.InputError: table5: loading_condition = 3: allowed: 1 or 2
+    rotorlib.errors.InputError: table5: loading = 3: allowed: 1 or 2
     """
-    if isinstance(loading_condition, bool) or loading_condition not in (1, 2):
-        raise InputError(f"table5: loading_condition = {loading_condition!r}: allowed: 1 or 2")
+    if isinstance(loading, bool) or loading not in (1, 2):
+        raise InputError(f"table5: loading = {loading!r}: allowed: 1 or 2")
     if kind not in _TABLE5_KINDS:
         kinds = ", ".join(map(repr, _TABLE5_KINDS))
         raise InputError(f"table5: kind = {kind!r}: allowed: one of {kinds}")
-    return [r for r in paper_table(f"table5_{kind}") if r["loading_condition"] == loading_condition]
+    return [r for r in paper_table(f"table5_{kind}") if r["loading"] == loading]

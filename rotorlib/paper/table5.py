@@ -3,7 +3,7 @@
 A regime table is a list of speed ranges, each with a category (``"synchronous"``, ``"fn1"``, ``"fn2"``,
 ``"fn1+fn2"``, ``"other"``). Our rows (:class:`rotorlib.regimes.RegimeRow`) run from the first to the last computed
 speed of a category; each is taken to cover half a grid step beyond its ends, so that consecutive rows tile the
-speed axis. The paper's rows (``rotorlib.paperdata.table5``) are intervals as printed.
+speed axis. The paper's rows (``rotorlib.paper.data.table5``) are intervals as printed.
 
 The score is the fraction of the speed range, in rev/min, where both tables state a category and the categories
 are equal; speeds where either table is silent (the paper's LC1 simulation stops at 15,000 rev/min) are left out
@@ -18,8 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import InputError
-from .regimes import RegimeRow
+from ..errors import InputError
+from ..regimes import RegimeRow
 
 __all__ = ["Agreement", "agreement", "intervals"]
 

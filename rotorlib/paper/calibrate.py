@@ -29,10 +29,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import least_squares, minimize
 
-from .description import Rotor
-from .errors import RotorlibError
-from .modal import eigen
-from .model import build_model, undamped_frequencies
+from ..description import Rotor
+from ..errors import RotorlibError
+from ..modal import eigen
+from ..model import build_model, undamped_frequencies
+from ..units import rpm_to_rad_s
 
 __all__ = [
     "CASE2_TABLE4_LMM_HZ",
@@ -156,7 +157,7 @@ def _case2_frequencies(rotor: Rotor) -> np.ndarray:
     m = build_model(rotor.replace(damping=None), "lmm", "spring")
     out = []
     for rpm in (0.0, 4000.0):
-        lam, _ = eigen(m.M, rpm * np.pi / 30 * m.J, m.K)
+        lam, _ = eigen(m.M, rpm_to_rad_s(rpm) * m.J, m.K)
         f = np.sort(lam.imag[lam.imag > 1e-6]) / (2 * np.pi)
         out.append(f[:4])
     rest, spin = out
