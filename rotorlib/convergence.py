@@ -227,9 +227,8 @@ def step_study(
     Examples
     --------
     >>> from rotorlib import load_rotor
-    >>> from rotorlib.paper.rig import loading_condition
-    >>> st = step_study(loading_condition(load_rotor("data/rig.toml"), 1), [2000.0], steps=(32,), reference_steps=64,
-    ...                 revolutions=24, discard=48)
+    >>> st = step_study(load_rotor("data/rig.toml"), [2000.0], steps=(32,), reference_steps=64, revolutions=24,
+    ...                 discard=48)
     >>> st.categories(32), st.categories(64), bool(st.pp_error(32)[0] < 0.05)
     (['synchronous'], ['synchronous'], True)
     """
