@@ -84,12 +84,13 @@ from .cache import (
 from .description import Rotor, rotor_from_plain
 from .errors import InputError, RotorlibError
 from .landmarks import involving, landmarks
+from .modal import named_at_rest
 from .newmark import CONTACT_ECCENTRICITY, NewmarkScheme
 from .peaks import component_sort_key
 from .regime_tables import RegimeRow
 from .regimes import KINDS, Regime
 from .settings import PROTOCOL
-from .sweeps import MIN_REVOLUTIONS, Sweep, named_at_rest, sweep
+from .sweeps import MIN_REVOLUTIONS, Sweep, sweep
 
 __all__ = ["RunReport", "Study", "category_names", "onsets", "regime_table"]
 

@@ -46,27 +46,26 @@ def _study(study: object, where: str) -> StepStudy:
     return study
 
 
-def record_window_change(rotor: Rotor, study: StepStudy, *, loading: int | None = None, later: int = 100,
-                         model: str = "lmm") -> np.ndarray:
+def record_window_change(rotor: Rotor, study: StepStudy, *, later: int = 100, model: str = "lmm") -> np.ndarray:
     """Relative change of the reference's peak-to-peak (larger of x, y) when the record starts ``later`` revolutions
     later, at each speed of the study.
 
     The sweep is the study's reference run (its steps, recorded revolutions, DOFs) with ``discard + later``
-    discarded revolutions; ``rotor``, ``loading`` and ``model`` must be the study's.
+    discarded revolutions; ``rotor`` and ``model`` must be the study's.
 
     Examples
     --------
     >>> from rotorlib import load_rotor
     >>> from rotorlib.convergence import step_study
-    >>> rig = load_rotor("data/rig.toml")
-    >>> st = step_study(rig, [4000.0], (64,), 128, loading=1, revolutions=24)
-    >>> float(record_window_change(rig, st, loading=1, later=50)[0]) < 1e-3   # settled: the window does not matter
+    >>> rig = load_rotor("data/rig.toml")  # the rig file is loading condition 1
+    >>> st = step_study(rig, [4000.0], (64,), 128, revolutions=24)
+    >>> float(record_window_change(rig, st, later=50)[0]) < 1e-3   # settled: the window does not matter
     True
     """
     where = "record_window_change"
     st = _study(study, where)
     later = checks.positive_int(later, where, "later")
-    sw = sweep(rotor, st.speeds_rpm, model=model, loading=loading, revolutions=st.revolutions,
+    sw = sweep(rotor, st.speeds_rpm, model=model, revolutions=st.revolutions,
                discard=st.discard + later, steps_per_rev=st.reference_steps, dofs=st.dofs, cache=False,
                progress=False)
     pp = np.stack([sw.peak_to_peak(d) for d in st.dofs], axis=1)
@@ -168,21 +167,21 @@ def choose_steps(studies: Sequence[StepStudy], *, pp: float = 0.01, sub_hz_bins:
     return StepChoice(steps, worst, passes)
 
 
-def format_grid_study(rotor: Rotor, study: StepStudy, *, loading: int | None = None, rerun_discard: int = 1000) -> str:
+def format_grid_study(rotor: Rotor, study: StepStudy, *, rerun_discard: int = 1000) -> str:
     """The category comparison of a study over a speed grid, settled speeds apart from chaotic ones.
 
     Per step count: the worst errors at the settled speeds (not chaotic at the reference), the speeds whose category
     differs there, and how many of those agree when run again with ``rerun_discard`` discarded revolutions (near a
     bifurcation a transient decays slowly and a classification made before it has died out can flip).
-    ``rotor`` and ``loading`` must be the study's.
+    ``rotor`` must be the study's.
 
     Examples
     --------
     >>> from rotorlib import load_rotor
     >>> from rotorlib.convergence import step_study
-    >>> rig = load_rotor("data/rig.toml")
-    >>> st = step_study(rig, [4000.0], (64,), 128, loading=1, revolutions=24)
-    >>> head, line = format_grid_study(rig, st, loading=1).splitlines()
+    >>> rig = load_rotor("data/rig.toml")  # the rig file is loading condition 1
+    >>> st = step_study(rig, [4000.0], (64,), 128, revolutions=24)
+    >>> head, line = format_grid_study(rig, st).splitlines()
     >>> head, line.split("; ")[1:]
     ('0 chaotic speeds at 128 steps', ['category differs at 0 of 1', 'at 0 of 0 chaotic speeds'])
     """
@@ -200,7 +199,7 @@ def format_grid_study(rotor: Rotor, study: StepStudy, *, loading: int | None = N
                      + (f" ({', '.join(f'{s:.0f}' for s in diff)} rev/min)" if diff.size else "")
                      + f"; at {np.sum(~same & chaotic)} of {chaotic.sum()} chaotic speeds")
         if diff.size:
-            again = step_study(rotor, diff, (n,), ref, loading=loading, revolutions=st.revolutions,
+            again = step_study(rotor, diff, (n,), ref, revolutions=st.revolutions,
                                discard=rerun_discard)
             lines.append(f"        with {rerun_discard} discarded revolutions the categories agree at "
                          f"{again.same_category(n).sum()} of {diff.size}")

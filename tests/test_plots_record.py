@@ -39,7 +39,7 @@ def _close():
 
 @pytest.fixture(scope="module")
 def lc1(rig):
-    return sweep(rig, [1500.0, 3000.0, 6000.0], loading=1, revolutions=24, discard=100, steps_per_rev=N,
+    return sweep(rig, [1500.0, 3000.0, 6000.0], revolutions=24, discard=100, steps_per_rev=N,
                  cache=False)
 
 

@@ -20,7 +20,7 @@ def rig():
 @pytest.fixture(scope="module")
 def study(rig):
     # synchronous (2,000 rev/min) and the period-n whirl (2,900): a short record (24 revolutions) keeps it cheap
-    return step_study(rig, [2000.0, 2900.0], (64, 128), 256, loading=1, revolutions=24, discard=100)
+    return step_study(rig, [2000.0, 2900.0], (64, 128), 256, revolutions=24, discard=100)
 
 
 def _synthetic(pp_err: float, newton: float) -> StepStudy:
@@ -63,15 +63,15 @@ def test_choice_takes_the_worst_over_studies():
 
 
 def test_record_window_change_of_a_settled_speed_is_small(rig):
-    st = step_study(rig, [4000.0], (64,), 128, loading=1, revolutions=24)
-    w = record_window_change(rig, st, loading=1, later=50)
+    st = step_study(rig, [4000.0], (64,), 128, revolutions=24)
+    w = record_window_change(rig, st, later=50)
     assert w.shape == (1,) and w[0] < 1e-3  # period-1 after 200 revolutions: the window does not move it
     with pytest.raises(InputError):
-        record_window_change(rig, st, loading=1, later=0)
+        record_window_change(rig, st, later=0)
 
 
 def test_grid_report(rig, study):
-    text = format_grid_study(rig, study, loading=1)
+    text = format_grid_study(rig, study)
     lines = text.splitlines()
     assert lines[0] == "0 chaotic speeds at 256 steps"
     assert len(lines) == 3 and all("category differs at 0 of 2" in s for s in lines[1:])

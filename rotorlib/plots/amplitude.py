@@ -105,7 +105,7 @@ def plot_amplitude_frequency(
     ax, legend
         As in :func:`plot_campbell`.
     paper_points
-        ``(speed_rpm, label)`` pairs, e.g. the paper's points A, B, C (``rotorlib.paperdata.paper_value``),
+        ``(speed_rpm, label)`` pairs, e.g. the paper's points A, B, C (``rotorlib.paper.data.paper_value``),
         or ``(speed_rpm, label, k)``: marked with an open circle on curve ``k`` (default 0, the first)
         at that speed (linear interpolation between its speeds) and labelled.
     speed_range

@@ -81,7 +81,7 @@ def _bands_of(value: Any, label: str, where: str) -> tuple[list[_Band], np.ndarr
                 lo, hi, cat = float(r["speed_from_rpm"]), float(r["speed_to_rpm"]), r["category"]
             except (KeyError, TypeError, ValueError):
                 raise InputError(f"{where}: {label!r} row {k} lacks speed_from_rpm, speed_to_rpm or category: "
-                                 "allowed: rows of rotorlib.paperdata.table5") from None
+                                 "allowed: rows of rotorlib.paper.data.table5") from None
         else:
             raise InputError(f"{where}: {label!r} row {k} is a {type(r).__name__}: allowed: RegimeRow or a Table 5 "
                              "dict")
@@ -129,7 +129,7 @@ def plot_regime_bands(
         Label -> rows, drawn top to bottom in the mapping's order, e.g. ``{"LC1 experiment":
         table5(1, "experiment"), "LC1 paper simulation": table5(1, "simulation"), "LC1 rotorlib LMM":
         sweep.regime_table()}``. Rows are :class:`~rotorlib.regimes.RegimeRow` or dicts with
-        ``speed_from_rpm``, ``speed_to_rpm``, ``category`` (:func:`rotorlib.paperdata.table5`); a
+        ``speed_from_rpm``, ``speed_to_rpm``, ``category`` (:func:`rotorlib.paper.data.table5`); a
         :class:`~rotorlib.sweeps.Sweep` stands for its ``regime_table()`` and has its failed speeds
         marked.
     ax, legend
@@ -155,7 +155,7 @@ def plot_regime_bands(
 
     Examples
     --------
-    >>> from rotorlib.paperdata import table5
+    >>> from rotorlib.paper.data import table5
     >>> rows = {"LC1 experiment": table5(1, "experiment"), "LC1 paper simulation": table5(1, "simulation")}
     >>> fig = plot_regime_bands(rows)
     >>> ax = fig.axes[0]
