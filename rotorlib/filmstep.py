@@ -9,7 +9,9 @@ at the new step (fully implicit, the paper's Eq. (19)). After its own linear sol
 where ``u_lin`` is the new displacement without the films and column ``2j + a`` of ``Q`` the response to a unit
 force (times sigma_j) along axis ``a`` of film ``j``. :func:`films_step` finds the film forces ``f`` by Newton's
 method on all film DOFs at once (the films couple through ``Q``: each journal's force moves every other journal) and
-adds ``Q f`` to ``u_lin``. It is written once and inlined into both kernels (each compiles it with its own flags).
+adds ``Q f`` to ``u_lin``; :func:`newmark_update` then carries the state to the new step (Eqs. (17)-(18)) and
+:func:`record_stop` records a run that stopped. They are written once and inlined into both kernels (each compiles
+them with its own flags).
 
 Units: displacements over a reference clearance ``c_ref`` (the first film's); film ``j`` works in its own
 dimensionless frame, ``z_j = rho_j u_j`` with ``rho_j = c_ref / c_j``, its force over its own ``sigma_j``.
@@ -28,9 +30,12 @@ import numpy as np
 
 from .bearings import film_model
 from .bearings.compiled import film_force_jac
+from .errors import ContactError
 
 __all__ = ["CONTACT_ECCENTRICITY", "NEWTON_MAXITER", "NEWTON_TOL", "STATUS_CONTACT", "STATUS_NEWTON",
-           "STATUS_NONFINITE", "STATUS_OK", "film_arrays", "films_step", "wall_limit"]
+           "STATUS_NONFINITE", "STATUS_OK", "film_arrays", "films_step", "newmark_update", "record_stop",
+           "start_forces",
+           "wall_limit"]
 
 STATUS_OK, STATUS_CONTACT, STATUS_NEWTON, STATUS_NONFINITE = 0, 1, 2, 3
 # Newton stops when its step on the journal position is below this (units of c); convergence is quadratic, so the
@@ -91,6 +96,31 @@ def wall_limit(contact_eccentricity: float) -> float:
     (0.98, 0.9)
     """
     return 1.0 - 2.0 * (1.0 - min(float(contact_eccentricity), CONTACT_ECCENTRICITY))
+
+
+def start_forces(films, fdofs: np.ndarray, rho: np.ndarray, u0: np.ndarray, v0: np.ndarray, speeds_rpm,
+                 contact_eccentricity: float, omega: np.ndarray | None = None) -> np.ndarray:
+    """Each film's force over its sigma at the start of a run, ``(n_runs, 2m)``, from the state ``u0``, ``v0``
+    ``(n_runs, n)`` over ``c_ref`` (``films``, ``fdofs``, ``rho`` as :func:`film_arrays`); velocities per tau, or
+    per second divided here by ``omega`` ``(n_runs,)`` (rad/s).
+
+    Raises :class:`~rotorlib.errors.ContactError` (the run's speed from ``speeds_rpm``, the film) where a journal
+    starts at or past its wall: the film force is not defined there (a start past the limit stops at step 1).
+    """
+    g = np.zeros((u0.shape[0], 2 * len(films)))
+    for j, jb in enumerate(films):
+        jx, jy = fdofs[j]
+        r = rho[j]
+        e0 = np.hypot(u0[:, jx], u0[:, jy]) * r
+        if np.any(e0 >= 1):
+            i = int(np.argmax(e0 >= 1))
+            raise ContactError(e0[i], speeds_rpm[i], 0.0, clearance_m=jb.clearance, node=jb.node,
+                               limit=contact_eccentricity, bearing=jb.label if len(films) > 1 else None)
+        dx, dy = r * v0[:, jx], r * v0[:, jy]
+        if omega is not None:
+            dx, dy = dx / omega, dy / omega
+        g[:, 2 * j], g[:, 2 * j + 1] = film_model(jb.model).force(r * u0[:, jx], r * u0[:, jy], dx, dy)
+    return g
 
 
 @numba.njit(cache=True)
@@ -395,10 +425,41 @@ def _films_step(un, Q, u, iu, v, iv, acc, ia, fdofs, rho, kinds, a1, a4, a5, hdi
         un[i] += add
     return STATUS_OK, -1, 0.0, it
 
+def _newmark_update(un, u, iu, v, iv, acc, ia, a0, a1, a2, a3, a4, a5, update_acc):
+    """The Newmark update of Eqs. (17)-(18) at the end of a step: the new displacement ``un`` (the step's solution)
+    into ``u``, the new velocity into ``v``, and, if ``update_acc``, the new acceleration into ``acc`` (each DOF
+    ``d`` at ``u[iu + d]``, ``v[iv + d]``, ``acc[ia + d]``, as :func:`films_step`). Returns whether ``un`` is finite.
 
-# Inlined into each caller at numba's IR level, so that it is compiled with the caller's flags: the constant-speed
-# kernel's (reassociation and contraction: its state update is the hot loop) or the run-up kernel's (none). The
-# one-film arithmetic is then exactly that of the kernels before this module. (Two dispatchers of one function with
-# different flags would share one on-disk cache entry, numba's key holding no flags: a cold and a warm cache would
-# then run different code.)
+    The constant-speed kernel needs no acceleration with gamma = 0 (``a5 = 0``) and skips it; the run-up kernel
+    imposes the equation at every step and carries it.
+    """
+    finite = True
+    for i in range(un.shape[0]):
+        du = un[i] - u[iu + i]
+        vel = a1 * du - a4 * v[iv + i] - a5 * acc[ia + i]  # Eq. (18)
+        if update_acc:
+            acc[ia + i] = a0 * du - a2 * v[iv + i] - a3 * acc[ia + i]  # Eq. (17)
+        v[iv + i] = vel
+        u[iu + i] = un[i]
+        if not math.isfinite(un[i]):
+            finite = False
+    return finite
+
+
+def _record_stop(status, fail_at, fail_value, fail_film, r, flag, at, value, film):
+    """Record that run ``r`` stopped with status ``flag`` at ``at`` (a step or a time), the film's eccentricity
+    ratio ``value`` (NaN for a non-finite state) and the film ``film`` (-1: none)."""
+    status[r] = flag
+    fail_at[r] = at
+    fail_value[r] = value
+    fail_film[r] = film
+
+
+# All three inlined into each caller at numba's IR level, so that they are compiled with the caller's flags: the
+# constant-speed kernel's (reassociation and contraction: its state update is the hot loop) or the run-up kernel's
+# (none). The one-film arithmetic is then exactly that of the kernels before this module. (Two dispatchers of one
+# function with different flags would share one on-disk cache entry, numba's key holding no flags: a cold and a warm
+# cache would then run different code.)
 films_step = numba.njit(inline="always")(_films_step)
+newmark_update = numba.njit(inline="always")(_newmark_update)
+record_stop = numba.njit(inline="always")(_record_stop)

@@ -40,9 +40,14 @@ from .filmstep import (
     STATUS_OK,
     film_arrays,
     films_step,
+    newmark_update,
+    record_stop,
+    start_forces,
     wall_limit,
 )
 from .model import LinearModel, build_model
+from .settings import PROTOCOL
+from .units import rpm_to_rad_s
 
 __all__ = ["CONTACT_ECCENTRICITY", "BatchResult", "NewmarkScheme", "TimeResult", "integrate", "integrate_batch"]
 
@@ -143,25 +148,10 @@ def _kernel(P, wc, ws, wg, Q, state0, g_init, dtau, coef, n_steps, n_skip, rec_i
                                                1.0, a1, dtau, g, gp, e_contact, e_wall, work)
                 total += it
                 if flag != STATUS_OK:
-                    status[s] = flag
-                    fail_step[s] = k
-                    fail_value[s] = e
-                    fail_film[s] = film
+                    record_stop(status, fail_step, fail_value, fail_film, s, flag, k, e, film)
                     break
-            finite = True
-            for i in range(n):
-                du = un[i] - st[i]
-                vel = a1 * du - a4 * st[n + i] - a5 * st[2 * n + i]  # Eq. (18)
-                if use_acc:
-                    st[2 * n + i] = a0 * du - a2 * st[n + i] - a3 * st[2 * n + i]  # Eq. (17)
-                st[n + i] = vel
-                st[i] = un[i]
-                if not math.isfinite(un[i]):
-                    finite = False
-            if not finite:
-                status[s] = STATUS_NONFINITE
-                fail_step[s] = k
-                fail_value[s] = np.nan
+            if not newmark_update(un, st, 0, st, n, st, 2 * n, a0, a1, a2, a3, a4, a5, use_acc):
+                record_stop(status, fail_step, fail_value, fail_film, s, STATUS_NONFINITE, k, np.nan, -1)
                 break
             if k >= n_skip:
                 r = k - n_skip
@@ -314,25 +304,14 @@ class StepOperators:
         Raises :class:`ContactError` (speed, film) where a journal starts at or past its wall (the film force is
         not defined there).
         """
-        films, fdofs, rho, c = self.films, self.fdofs, self.rho, self.c
         n_s, n = u0.shape
-        m_f = len(films)
-        g_init = np.zeros((n_s, 2 * m_f))
+        g_init = start_forces(self.films, self.fdofs, self.rho, u0, v0, self.speeds_rpm, contact_eccentricity)
         f0 = self.forcing[:, :, 0] + self.forcing[:, :, 2]  # cos(0) = 1, sin(0) = 0
-        for j, jb in enumerate(films):
-            jx, jy = fdofs[j]
-            r = rho[j]
-            e0 = np.hypot(u0[:, jx], u0[:, jy]) * r
-            if np.any(e0 >= 1):  # the film force is not defined there (a start past the limit stops at step 1)
-                i = int(np.argmax(e0 >= 1))
-                raise ContactError(e0[i], self.speeds_rpm[i], 0.0, clearance_m=jb.clearance, node=jb.node,
-                                   limit=contact_eccentricity, bearing=jb.label if m_f > 1 else None)
-            fx, fy = film_model(jb.model).force(r * u0[:, jx], r * u0[:, jy], r * v0[:, jx], r * v0[:, jy])
-            g_init[:, 2 * j] = fx
-            g_init[:, 2 * j + 1] = fy
+        for j in range(len(self.films)):
+            jx, jy = self.fdofs[j]
             fb = np.zeros((n_s, n))
-            fb[:, jx] = self.sig[:, j] / c * fx
-            fb[:, jy] = self.sig[:, j] / c * fy
+            fb[:, jx] = self.sig[:, j] / self.c * g_init[:, 2 * j]
+            fb[:, jy] = self.sig[:, j] / self.c * g_init[:, 2 * j + 1]
             f0 = f0 + fb
         acc0 = np.linalg.solve(self.Mp, f0[..., None] - (self.Cp @ v0[..., None]) - (self.K @ u0[..., None]))[..., 0]
         return np.ascontiguousarray(np.concatenate([u0, v0, acc0], axis=1)), np.ascontiguousarray(g_init)
@@ -357,7 +336,7 @@ def step_operators(model: LinearModel, speeds: np.ndarray, dtau: float,
     films = model.films
     m_f = len(films)
     c, fdofs, rho, kinds = film_arrays(model)  # u = q / c, c the first film's clearance
-    omega = speeds * np.pi / 30
+    omega = rpm_to_rad_s(speeds)
     Fc, Fs = model.unbalance_force()
     Fg = model.static_force()
     M, J = model.M, model.J
@@ -570,7 +549,7 @@ def integrate(
     rotor: Rotor | LinearModel,
     speed_rpm: float,
     revolutions: float,
-    steps_per_rev: int = 128,
+    steps_per_rev: int = PROTOCOL.steps_per_rev,
     discard: float = 0.0,
     dofs: tuple[str, ...] | None = None,
     model: str = "lmm",
@@ -590,7 +569,8 @@ def integrate(
     revolutions, discard
         Recorded revolutions, after ``discard`` revolutions of transient.
     steps_per_rev
-        Newmark steps per revolution (default 128; see notebook 01 for the convergence study).
+        Newmark steps per revolution (default the protocol's, :data:`rotorlib.settings.PROTOCOL`; see notebook 01
+        for the convergence study).
     dofs
         Recorded DOFs, default the journal's x and y.
     model : {"lmm", "fem"}
@@ -639,7 +619,7 @@ def integrate(
     err = res.error(0)
     if err is not None:
         raise err
-    t = res.tau / (float(speed_rpm) * np.pi / 30)
+    t = res.tau / rpm_to_rad_s(float(speed_rpm))
     return TimeResult(float(speed_rpm), t, res.dofs, res.q[0], res.qdot[0], int(steps_per_rev),
                       float(res.newton_mean[0]))
 

@@ -25,7 +25,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from .plots import MODE_COLOURS, subplots
-from .runup import Spectrogram, WhipSpeeds
+from .runup_spectra import Spectrogram, WhipSpeeds
 from .stability import BearingCoefficients, RigidChart, StabilityMap, Threshold
 
 __all__ = [
@@ -267,7 +267,8 @@ def plot_spectrogram(sg: Spectrogram, clearance: float, max_hz: float = 150.0, f
 
     Examples
     --------
-    >>> from rotorlib.runup import SpeedProfile, spectrogram
+    >>> from rotorlib.runup_spectra import spectrogram
+    >>> from rotorlib.speed_profile import SpeedProfile
     >>> p = SpeedProfile.up_down(3000, 6000, 300)
     >>> t = np.arange(20_001) / 1000
     >>> sg = spectrogram(1e-5 * np.cos(2 * np.pi * 28 * t) + 1e-6 * np.cos(p.angle(t)), 1000.0, p)
@@ -315,7 +316,8 @@ def plot_whip_hysteresis(items: Mapping[str, tuple[Spectrogram, WhipSpeeds]], cl
 
     Examples
     --------
-    >>> from rotorlib.runup import SpeedProfile, spectrogram, whip_speeds
+    >>> from rotorlib.runup_spectra import spectrogram, whip_speeds
+    >>> from rotorlib.speed_profile import SpeedProfile
     >>> p = SpeedProfile.up_down(3000, 6000, 300)
     >>> t = np.arange(20_001) / 1000
     >>> sg = spectrogram(1e-5 * np.cos(2 * np.pi * 28 * t), 1000.0, p)

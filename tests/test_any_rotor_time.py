@@ -18,7 +18,8 @@ from rotorlib.description import LinearBearing, StaticLoad
 from rotorlib.errors import ContactError
 from rotorlib.newmark import integrate_batch
 from rotorlib.reference import integrate_ivp
-from rotorlib.runup import SpeedProfile, integrate_profile
+from rotorlib.runup import integrate_profile
+from rotorlib.speed_profile import SpeedProfile
 
 C = 50e-6  # both films' radial clearance (m)
 

@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 import rotorlib as rl
-from rotorlib import InputError, checks, paths, runup, stability
+from rotorlib import InputError, checks, paths, runup, runup_spectra, speed_profile, stability
 from rotorlib.response import unbalance_response
 
 _spec = importlib.util.spec_from_file_location("probe_inputs", paths.REPO / "tools" / "probe_inputs.py")
@@ -119,10 +119,10 @@ def test_a_speed_of_the_wrong_type_is_refused_by_every_function(rig, value):
     (lambda rig: stability.threshold_speed(rig, n_grid=0), ("threshold_speed: n_grid = 0", "an integer >= 2")),
     (lambda rig: stability.stability_map(rig, [3000], n_modes="3"), ("stability_map: n_modes = '3'",)),
     (lambda rig: unbalance_response(rig, [1000], "x4"), ("unbalance_response: dofs = 'x4'",)),
-    (lambda rig: runup.SpeedProfile.ramp(1000, 2000, "5"), ("rate_rpm_s = '5'",)),
-    (lambda rig: runup.integrate_profiles(rig, runup.SpeedProfile.constant(3000, 0.1)),
+    (lambda rig: speed_profile.SpeedProfile.ramp(1000, 2000, "5"), ("rate_rpm_s = '5'",)),
+    (lambda rig: runup.integrate_profiles(rig, speed_profile.SpeedProfile.constant(3000, 0.1)),
      ("integrate_profiles: profiles =", "a list")),
-    (lambda rig: runup.whip_speeds(None, 28.0, 1e-6), ("whip_speeds: spec = None",)),
+    (lambda rig: runup_spectra.whip_speeds(None, 28.0, 1e-6), ("whip_speeds: spec = None",)),
     (lambda rig: rl.format_regime_table(None), ("format_regime_table: rows = None",)),
     (lambda rig: rig.with_unbalance(None, 0.0), ("with_unbalance: me = None",)),
     (lambda rig: rl.load_rotor(None), ("load_rotor: path = None",)),
@@ -171,4 +171,4 @@ def test_numpy_arguments_elsewhere(rig):
     s = rl.sweep(rig, np.float64(3000), revolutions=np.int64(16), discard=0, steps_per_rev=64, cache=False)
     assert s.speeds_rpm.tolist() == [3000.0] and s.index(np.int64(3000)) == 0
     assert [u.me for u in rig.with_unbalance(np.array(1e-4), 0.0).unbalances] == [1e-4, 1e-4]
-    assert runup.SpeedProfile.ramp(np.int64(1000), np.float64(2000), np.float32(100)).duration_s == 10.0
+    assert speed_profile.SpeedProfile.ramp(np.int64(1000), np.float64(2000), np.float32(100)).duration_s == 10.0

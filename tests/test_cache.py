@@ -37,7 +37,8 @@ from rotorlib.cache import cache_path, input_key, memoize
 from rotorlib.convergence import step_study
 from rotorlib.errors import CacheWarning, RotorlibWarning
 from rotorlib.growth import growth_rates
-from rotorlib.runup import RunResult, SpeedProfile, integrate_profiles
+from rotorlib.runup import RunResult, integrate_profiles
+from rotorlib.speed_profile import SpeedProfile
 from rotorlib.stability import stability_map, threshold_speed
 from rotorlib.sweeps import Sweep, sweep
 
@@ -207,7 +208,7 @@ def test_no_flipped_byte_of_an_entry_returns_another_result(rig, tmp_path):
 def test_keys_cover_the_numerics_they_depend_on_and_not_the_plots():
     numerics = {"bearings.short", "newmark", "model", "lmm", "fem", "description", "statics"}
     for root, own in (("rotorlib.sweeps", {"sweeps", "modal", "regimes", "signal"}),
-                      ("rotorlib.runup", {"runup", "sweeps"}),
+                      ("rotorlib.runup", {"runup", "runup_kernel", "speed_profile", "sweeps"}),
                       ("rotorlib.atlas", {"atlas", "sweeps", "regimes", "landmarks"}),
                       ("rotorlib.convergence", {"convergence", "sweeps"}),
                       ("rotorlib.growth", {"growth", "sweeps"})):

@@ -20,7 +20,9 @@ import rotorlib as rl
 from rotorlib.errors import ContactError, DivergenceError, InputError
 from rotorlib.filmstep import wall_limit as _wall_limit
 from rotorlib.newmark import CONTACT_ECCENTRICITY, integrate
-from rotorlib.runup import SpeedProfile, integrate_profile, integrate_profiles, spectrogram, whip_speeds
+from rotorlib.runup import integrate_profile, integrate_profiles
+from rotorlib.runup_spectra import spectrogram, whip_speeds
+from rotorlib.speed_profile import SpeedProfile
 from rotorlib.stability import threshold_speed
 from rotorlib.sweeps import loading_condition
 

@@ -509,7 +509,7 @@ def _quick_sweep(fx: Fixtures, **kw: Any) -> Any:
 
 
 def argument_probes() -> Iterator[Probe]:
-    from rotorlib import runup, stability
+    from rotorlib import runup, runup_spectra, speed_profile, stability
     from rotorlib.regimes import RegimeRow
     from rotorlib.response import unbalance_response
 
@@ -597,7 +597,7 @@ def argument_probes() -> Iterator[Probe]:
     yield Probe("args", "sweep: revolutions = 10**9", lambda fx: _quick_sweep(fx, revolutions=10**9), "error",
                 ("revolutions",))
     yield Probe("args", "runup.integrate_profile: a ramp at 1e-9 rev/min/s (1e12 s long)",
-                lambda fx: runup.integrate_profile(fx.rig, runup.SpeedProfile.ramp(1000.0, 2000.0, 1e-9),
+                lambda fx: runup.integrate_profile(fx.rig, speed_profile.SpeedProfile.ramp(1000.0, 2000.0, 1e-9),
                                                    steps_per_rev=64), "error", ("samples", "profile"))
     yield Probe("args", "integrate: scheme a string", lambda fx: _quick_integrate(fx, scheme="newmark"), "error",
                 ("scheme",))
@@ -809,7 +809,7 @@ def argument_probes() -> Iterator[Probe]:
                 lambda fx: branch_atlas(fx.rig, "me", [1e-5], film=5, scheduler="synchronous"), "error", ("film",))
 
     # runup
-    SP = runup.SpeedProfile
+    SP = speed_profile.SpeedProfile
     for what, call, names in (
         ("SpeedProfile times a string", lambda: SP("ab", (1.0, 2.0)), ("times_s",)),
         ("SpeedProfile None", lambda: SP(None, None), ("times_s",)),
@@ -829,7 +829,7 @@ def argument_probes() -> Iterator[Probe]:
         ("SpeedProfile.up_down hold '1'", lambda: SP.up_down(1000.0, 2000.0, 100.0, hold_s="1"), ("hold_s",)),
     ):
         yield Probe("args", f"runup.{what}", lambda fx, c=call: c(), "error", names)
-    yield Probe("valid", "runup.SpeedProfile.ramp with numpy values",
+    yield Probe("valid", "speed_profile.SpeedProfile.ramp with numpy values",
                 lambda fx: SP.ramp(np.int64(1000), np.float64(2000), np.float32(100)), "fine",
                 check=lambda p: p.duration_s == 10.0)
     prof = SP.constant(3000.0, 0.05)
@@ -866,37 +866,37 @@ def argument_probes() -> Iterator[Probe]:
     x = np.zeros(2000)
     p10 = SP.ramp(3000.0, 6000.0, 300.0)
     for what, call, names in (
-        ("x a string", lambda: runup.spectrogram("abc", 100.0, p10), ("x",)),
-        ("x 2-D", lambda: runup.spectrogram(np.zeros((10, 10)), 100.0, p10), ("x",)),
-        ("fs 'a'", lambda: runup.spectrogram(x, "a", p10), ("fs",)),
-        ("fs NaN", lambda: runup.spectrogram(x, math.nan, p10), ("fs",)),
-        ("fs 0", lambda: runup.spectrogram(x, 0.0, p10), ("fs",)),
-        ("profile None", lambda: runup.spectrogram(x, 100.0, None), ("profile",)),
-        ("window_s None", lambda: runup.spectrogram(x, 100.0, p10, window_s=None), ("window",)),
-        ("window_s NaN", lambda: runup.spectrogram(x, 100.0, p10, window_s=math.nan), ("window",)),
-        ("hop_s -1", lambda: runup.spectrogram(x, 100.0, p10, hop_s=-1.0), ("hop",)),
-        ("window 'box'", lambda: runup.spectrogram(x, 100.0, p10, window="box"), ("window",)),
+        ("x a string", lambda: runup_spectra.spectrogram("abc", 100.0, p10), ("x",)),
+        ("x 2-D", lambda: runup_spectra.spectrogram(np.zeros((10, 10)), 100.0, p10), ("x",)),
+        ("fs 'a'", lambda: runup_spectra.spectrogram(x, "a", p10), ("fs",)),
+        ("fs NaN", lambda: runup_spectra.spectrogram(x, math.nan, p10), ("fs",)),
+        ("fs 0", lambda: runup_spectra.spectrogram(x, 0.0, p10), ("fs",)),
+        ("profile None", lambda: runup_spectra.spectrogram(x, 100.0, None), ("profile",)),
+        ("window_s None", lambda: runup_spectra.spectrogram(x, 100.0, p10, window_s=None), ("window",)),
+        ("window_s NaN", lambda: runup_spectra.spectrogram(x, 100.0, p10, window_s=math.nan), ("window",)),
+        ("hop_s -1", lambda: runup_spectra.spectrogram(x, 100.0, p10, hop_s=-1.0), ("hop",)),
+        ("window 'box'", lambda: runup_spectra.spectrogram(x, 100.0, p10, window="box"), ("window",)),
     ):
-        yield Probe("args", f"runup.spectrogram: {what}", lambda fx, c=call: c(), "error", names)
+        yield Probe("args", f"runup_spectra.spectrogram: {what}", lambda fx, c=call: c(), "error", names)
     sg = None
 
     def spec() -> Any:
         nonlocal sg
         if sg is None:
             t = np.arange(10_001) / 1000.0
-            sg = runup.spectrogram(1e-5 * np.cos(2 * np.pi * 28.0 * t), 1000.0, p10, window_s=1.0)
+            sg = runup_spectra.spectrogram(1e-5 * np.cos(2 * np.pi * 28.0 * t), 1000.0, p10, window_s=1.0)
         return sg
     for what, call, names in (
-        ("fn1_hz 'a'", lambda: runup.whip_speeds(spec(), "a", 1e-6), ("fn1_hz",)),
-        ("fn1_hz None", lambda: runup.whip_speeds(spec(), None, 1e-6), ("fn1_hz",)),
-        ("threshold NaN", lambda: runup.whip_speeds(spec(), 28.0, math.nan), ("threshold",)),
-        ("band (1.4, 0.6)", lambda: runup.whip_speeds(spec(), 28.0, 1e-6, band=(1.4, 0.6)), ("band",)),
-        ("band 'a'", lambda: runup.whip_speeds(spec(), 28.0, 1e-6, band="a"), ("band",)),
-        ("spec None", lambda: runup.whip_speeds(None, 28.0, 1e-6), ("spec",)),
-        ("sync_margin_bins NaN", lambda: runup.whip_speeds(spec(), 28.0, 1e-6, sync_margin_bins=math.nan),
+        ("fn1_hz 'a'", lambda: runup_spectra.whip_speeds(spec(), "a", 1e-6), ("fn1_hz",)),
+        ("fn1_hz None", lambda: runup_spectra.whip_speeds(spec(), None, 1e-6), ("fn1_hz",)),
+        ("threshold NaN", lambda: runup_spectra.whip_speeds(spec(), 28.0, math.nan), ("threshold",)),
+        ("band (1.4, 0.6)", lambda: runup_spectra.whip_speeds(spec(), 28.0, 1e-6, band=(1.4, 0.6)), ("band",)),
+        ("band 'a'", lambda: runup_spectra.whip_speeds(spec(), 28.0, 1e-6, band="a"), ("band",)),
+        ("spec None", lambda: runup_spectra.whip_speeds(None, 28.0, 1e-6), ("spec",)),
+        ("sync_margin_bins NaN", lambda: runup_spectra.whip_speeds(spec(), 28.0, 1e-6, sync_margin_bins=math.nan),
          ("sync_margin_bins",)),
     ):
-        yield Probe("args", f"runup.whip_speeds: {what}", lambda fx, c=call: c(), "error", names)
+        yield Probe("args", f"runup_spectra.whip_speeds: {what}", lambda fx, c=call: c(), "error", names)
 
     # format_regime_table
     row = RegimeRow(600.0, 2720.0, "synchronous", ("period-1",), ("fr", "2fr"), 213, 10.0)
