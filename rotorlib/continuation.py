@@ -37,6 +37,8 @@ from .filmstep import CONTACT_ECCENTRICITY, wall_limit
 from .model import LinearModel
 from .parameters import parameter as _parameter
 from .periodic import ConvergenceError, PeriodicOrbit, _Family, _model_for, _newton, _Stop, start_motion
+from .settings import PROTOCOL
+from .units import rpm_to_rad_s
 
 __all__ = ["Bifurcation", "Branch", "BranchStoppedWarning", "ContinuationError", "continue_branch",
            "self_excited_branch"]
@@ -309,6 +311,72 @@ def continue_branch(
     ('range', [1000, 1400], True)
     """
     where = "continue_branch"
+    param, lam0, units, scale, to, step, max_points = _checked(start, to, parameter, step, max_points, on_stop, where)
+    fam = _Family(start.model, start.autonomous, start.steps, contact_eccentricity, parameter=param,
+                  speed_rpm=start.speed_rpm, period_revs=start.period_revs)
+    if start.autonomous:  # each step's phase condition: the last point's start and its motion there
+        fam.phase = (start.state, start_motion(start))
+    x0 = np.concatenate([start.state, [2 * np.pi * start.period_revs] if start.autonomous else [], [lam0]])
+    direction = 1.0 if to > lam0 else -1.0
+    run = _Continuation(fam, x0, scale, step, direction)
+    w = run.w
+    name = "speed" if param is None else param.name
+    orbits, values, events = [start], [lam0], []
+    y = x0 / w
+    t = _first_tangent(run, x0, _first)
+    ds_max = step / scale
+    ds = ds_max
+    ds_min = ds_max * 1e-4
+    end, message = "points", f"{max_points} points taken"
+    lo_bound, hi_bound = _bounds(lam0, to, param is None)
+    while len(orbits) < max_points:
+        ds = min(ds, ds_max / max(abs(t[-1]), 1e-12), 0.25)
+        try:
+            y_new, it, Jy = run.corrector(y + ds * t, t)
+        except (ConvergenceError, _Stop) as exc:
+            if ds * 0.5 < ds_min:
+                end, message = _no_step(exc, orbits[-1], values[-1], units, ds, contact_eccentricity, where)
+                break
+            ds *= 0.5
+            continue
+        x_new = y_new * w
+        t_new = run.tangent(Jy, t)
+        try:
+            orb = fam.orbit(x_new, it)
+        except _Stop as stop:
+            end, message = "wall", f"{where}: the branch reached the bearing wall after {values[-1]:.6g}: {stop.error}"
+            break
+        lam_new = float(x_new[-1])
+        done = True
+        if not lo_bound <= lam_new <= hi_bound:  # turned away from its end (after a fold) and left the bounds
+            end, message = "bounds", (f"the branch turned away from {to:.6g} {units} and left {lo_bound:.6g} to "
+                                      f"{hi_bound:.6g} {units} at {lam_new:.6g}")
+        elif (lam_new - to) * direction > 0:  # past the end: land on it
+            orb, lam_new = _land(fam, y * w, x_new, orb, lam_new, to, where)
+            end, message = "range", f"reached {to:.6g} {units}"
+        else:
+            done = False
+        _events(run, y, t, ds, orbits[-1], orb, lam_new, t_new, len(orbits) - 1, events)
+        orbits.append(orb)
+        values.append(lam_new)
+        if done:
+            break
+        y, t = y_new, t_new
+        if fam.autonomous:
+            fam.phase = (orb.state, start_motion(orb))
+        ds = ds * 1.5 if it <= 4 else (ds * 0.7 if it >= 7 else ds)
+    branch = Branch(name, units, np.array(values), tuple(orbits), tuple(events), end, message, _hopf)
+    if end in ("wall", "convergence"):
+        if on_stop == "raise":
+            raise ContinuationError(message, branch)
+        warnings.warn(BranchStoppedWarning(message), stacklevel=2)
+    return branch
+
+
+def _checked(start: PeriodicOrbit, to: float, parameter: str, step: float | None, max_points: int, on_stop: str,
+             where: str):
+    """:func:`continue_branch`'s arguments checked: ``(Parameter or None, start value, units, scale, to, step,
+    max_points)``."""
     if not isinstance(start, PeriodicOrbit) or start.model is None:
         raise InputError(f"{where}: start = {type(start).__name__}: allowed: a PeriodicOrbit from periodic_orbit")
     if not isinstance(parameter, str):
@@ -324,94 +392,54 @@ def continue_branch(
     step = checks.finite(step, where, "step", low=0, low_open=True, allowed=f"a step > 0 {units}")
     max_points = checks.positive_int(max_points, where, "max_points", low=2)
     checks.choice(on_stop, ("warn", "raise"), where, "on_stop")
-    fam = _Family(start.model, start.autonomous, start.steps, contact_eccentricity, parameter=param,
-                  speed_rpm=start.speed_rpm, period_revs=start.period_revs)
-    if start.autonomous:  # each step's phase condition: the last point's start and its motion there
-        fam.phase = (start.state, start_motion(start))
-    x0 = np.concatenate([start.state, [2 * np.pi * start.period_revs] if start.autonomous else [], [lam0]])
-    direction = 1.0 if to > lam0 else -1.0
-    run = _Continuation(fam, x0, scale, step, direction)
-    w = run.w
-    name = "speed" if param is None else param.name
-    orbits, values, events = [start], [lam0], []
+    return param, lam0, units, scale, to, step, max_points
+
+
+def _first_tangent(run: _Continuation, x0: np.ndarray, first: tuple[np.ndarray, np.ndarray] | None) -> np.ndarray:
+    """The unit tangent at the start (scaled): along the parameter, or the secant of a Hopf start's first two
+    points; refuses a start the shooting equations cannot be evaluated at."""
     try:
-        _, J0 = fam.equations(x0)
+        _, J0 = run.fam.equations(x0)
     except _Stop as stop:
         raise stop.error from None
-    y = x0 / w
-    if _first is not None:  # the secant of the first two points gives the direction (a Hopf start)
-        t = (_first[1] - _first[0]) / w
+    if first is not None:  # the secant of the first two points gives the direction (a Hopf start)
+        t = (first[1] - first[0]) / run.w
         t /= np.linalg.norm(t)
-    else:
-        t = run.tangent(np.vstack([J0 * w, np.zeros(len(x0))]), None)
-    ds_max = step / scale
-    ds = ds_max
-    ds_min = ds_max * 1e-4
-    end, message = "points", f"{max_points} points taken"
-    width = abs(to - lam0)  # the bounds: the range widened by its width on either side (speeds stay > 0)
+        return t
+    return run.tangent(np.vstack([J0 * run.w, np.zeros(len(x0))]), None)
+
+
+def _bounds(lam0: float, to: float, speed: bool) -> tuple[float, float]:
+    """The range a branch may wander in: the range widened by its width on either side (speeds stay > 0)."""
+    width = abs(to - lam0)
     lo_bound, hi_bound = min(lam0, to) - width, max(lam0, to) + width
-    if param is None:
+    if speed:
         lo_bound = max(lo_bound, 0.5 * min(lam0, to))
-    while len(orbits) < max_points:
-        ds = min(ds, ds_max / max(abs(t[-1]), 1e-12), 0.25)
-        try:
-            y_new, it, Jy = run.corrector(y + ds * t, t)
-        except (ConvergenceError, _Stop) as exc:
-            if ds * 0.5 < ds_min:
-                last = f"{values[-1]:.6g} {units} (largest eccentricity ratio there {orbits[-1].eccentricity():.3f})"
-                near = _near_wall(orbits[-1], contact_eccentricity)
-                if isinstance(exc, _Stop) and isinstance(exc.error, ContactError):
-                    end, message = "wall", f"{where}: the branch reached the bearing wall after {last}: {exc.error}"
-                elif near is not None:  # as the integrator counts a Newton failure that close to the wall
-                    end, message = "wall", (f"{where}: the branch reached the bearing wall after {last}: no step "
-                                            f"beyond converged, and its last orbit comes that close: {near}")
-                else:
-                    end, message = "convergence", (f"{where}: no step from {last} converged down to a step of "
-                                                   f"{ds:.3g} (scaled): {exc}")
-                break
-            ds *= 0.5
-            continue
-        x_new = y_new * w
-        t_new = run.tangent(Jy, t)
-        try:
-            orb = fam.orbit(x_new, it)
-        except _Stop as stop:
-            end, message = "wall", f"{where}: the branch reached the bearing wall after {values[-1]:.6g}: {stop.error}"
-            break
-        lam_new = float(x_new[-1])
-        if not lo_bound <= lam_new <= hi_bound:  # turned away from its end (after a fold) and left the bounds
-            _events(run, y, t, ds, orbits[-1], orb, lam_new, t_new, len(orbits) - 1, events)
-            orbits.append(orb)
-            values.append(lam_new)
-            end, message = "bounds", (f"the branch turned away from {to:.6g} {units} and left {lo_bound:.6g} to "
-                                      f"{hi_bound:.6g} {units} at {lam_new:.6g}")
-            break
-        if (lam_new - to) * direction > 0:  # past the end: land on it
-            try:
-                x_end, it_end, _ = _newton(lambda x: fam.equations(x, to), _interp(x0=y * w, x1=x_new, at=to),
-                                           f"{where} at its end")
-                orb = fam.orbit(x_end, it_end, to)
-                x_new, lam_new, t_new = np.concatenate([x_end, [to]]), to, t_new
-            except (ConvergenceError, _Stop):
-                pass
-            _events(run, y, t, ds, orbits[-1], orb, lam_new, t_new, len(orbits) - 1, events)
-            orbits.append(orb)
-            values.append(lam_new)
-            end, message = "range", f"reached {to:.6g} {units}"
-            break
-        _events(run, y, t, ds, orbits[-1], orb, lam_new, t_new, len(orbits) - 1, events)
-        orbits.append(orb)
-        values.append(lam_new)
-        y, t = y_new, t_new
-        if fam.autonomous:
-            fam.phase = (orb.state, start_motion(orb))
-        ds = ds * 1.5 if it <= 4 else (ds * 0.7 if it >= 7 else ds)
-    branch = Branch(name, units, np.array(values), tuple(orbits), tuple(events), end, message, _hopf)
-    if end in ("wall", "convergence"):
-        if on_stop == "raise":
-            raise ContinuationError(message, branch)
-        warnings.warn(BranchStoppedWarning(message), stacklevel=2)
-    return branch
+    return lo_bound, hi_bound
+
+
+def _no_step(exc: Exception, orbit: PeriodicOrbit, value: float, units: str, ds: float, contact_eccentricity: float,
+             where: str) -> tuple[str, str]:
+    """The end and message of a branch no step from ``orbit`` (at ``value``) converged from, down to ``ds``."""
+    last = f"{value:.6g} {units} (largest eccentricity ratio there {orbit.eccentricity():.3f})"
+    near = _near_wall(orbit, contact_eccentricity)
+    if isinstance(exc, _Stop) and isinstance(exc.error, ContactError):
+        return "wall", f"{where}: the branch reached the bearing wall after {last}: {exc.error}"
+    if near is not None:  # as the integrator counts a Newton failure that close to the wall
+        return "wall", (f"{where}: the branch reached the bearing wall after {last}: no step beyond converged, "
+                        f"and its last orbit comes that close: {near}")
+    return "convergence", f"{where}: no step from {last} converged down to a step of {ds:.3g} (scaled): {exc}"
+
+
+def _land(fam: _Family, x_old: np.ndarray, x_new: np.ndarray, orb: PeriodicOrbit, lam_new: float, to: float,
+          where: str) -> tuple[PeriodicOrbit, float]:
+    """The orbit at the branch's end ``to``, solved from the step that passed it (that step's orbit if it fails)."""
+    try:
+        x_end, it_end, _ = _newton(lambda x: fam.equations(x, to), _interp(x0=x_old, x1=x_new, at=to),
+                                   f"{where} at its end")
+        return fam.orbit(x_end, it_end, to), to
+    except (ConvergenceError, _Stop):
+        return orb, lam_new
 
 
 def _near_wall(orb: PeriodicOrbit, contact_eccentricity: float) -> ContactError | None:
@@ -507,7 +535,7 @@ def self_excited_branch(
     model: str = "lmm",
     threshold=None,
     amplitude: float = 0.01,
-    steps_per_rev: int = 128,
+    steps_per_rev: int = PROTOCOL.steps_per_rev,
     step: float | None = None,
     max_points: int = 2000,
     on_stop: str = "warn",
@@ -568,7 +596,7 @@ def self_excited_branch(
     n = m.n_dof
     jx = m.film_dofs()[0][0]
     phi = vec[:, i] / vec[jx, i]  # the first film's x excursion real and 1: its maximum at tau = 0
-    nu = lam[i].imag / (sp_h * np.pi / 30)  # whirl frequency per tau
+    nu = lam[i].imag / rpm_to_rad_s(sp_h)  # whirl frequency per tau
     T = 2 * np.pi / nu
     steps = max(8, round(steps_per_rev * T / (2 * np.pi)))
     z_eq = np.concatenate([eq.q / c, np.zeros(n)])

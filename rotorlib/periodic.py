@@ -40,7 +40,9 @@ from .errors import ContactError, InputError, RotorlibError
 from .filmstep import CONTACT_ECCENTRICITY, STATUS_OK, wall_limit
 from .model import LinearModel, build_model
 from .newmark import _kernel, step_failure, step_operators
+from .settings import PROTOCOL
 from .statics import _film_model, static_equilibrium
+from .units import rpm_to_rad_s
 
 __all__ = ["ConvergenceError", "PeriodicOrbit", "periodic_orbit"]
 
@@ -326,7 +328,7 @@ def _dof_labels(model: LinearModel) -> tuple[str, ...]:
 def start_motion(orb: PeriodicOrbit) -> np.ndarray:
     """``d[u, u']/dtau`` at the start of a periodic orbit (over ``c``, per tau): ``u'`` itself, and ``u''`` by the
     central difference across the period's end (second order in the step)."""
-    c, w = orb.clearance_m, orb.speed_rpm * np.pi / 30
+    c, w = orb.clearance_m, rpm_to_rad_s(orb.speed_rpm)
     dtau = 2 * np.pi * orb.period_revs / orb.steps
     V = orb.qdot / (c * w)
     return np.concatenate([V[0], (V[1] - V[-2]) / (2 * dtau)])
@@ -517,7 +519,7 @@ def periodic_orbit(
     model: str = "lmm",
     autonomous: bool = False,
     period_revs: float = 1.0,
-    steps_per_rev: int = 128,
+    steps_per_rev: int = PROTOCOL.steps_per_rev,
     guess: np.ndarray | PeriodicOrbit | None = None,
     transient: int = 30,
     initial_offset: tuple[float, float] = (0.0, 0.0),

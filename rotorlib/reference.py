@@ -21,6 +21,8 @@ from .errors import ContactError, DivergenceError
 from .filmstep import film_arrays
 from .model import LinearModel, build_model
 from .newmark import TimeResult, _check_common, _default_dofs, _initial_states
+from .settings import PROTOCOL
+from .units import rpm_to_rad_s
 
 __all__ = ["integrate_ivp"]
 
@@ -55,7 +57,7 @@ def integrate_ivp(
     rotor: Rotor | LinearModel,
     speed_rpm: float,
     revolutions: float,
-    samples_per_rev: int = 128,
+    samples_per_rev: int = PROTOCOL.steps_per_rev,
     discard: float = 0.0,
     dofs: tuple[str, ...] | None = None,
     model: str = "lmm",
@@ -83,7 +85,7 @@ def integrate_ivp(
     dofs = tuple(dofs) if dofs is not None else _default_dofs(m)
     idx = np.array([m.dof(d) for d in dofs])
     n = m.n_dof
-    omega = speeds[0] * np.pi / 30
+    omega = rpm_to_rad_s(speeds[0])
     films = m.films
     c, fdofs, rho, kinds = film_arrays(m)
     speed = float(speeds[0])

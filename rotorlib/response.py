@@ -23,6 +23,7 @@ from .description import Rotor
 from .errors import InputError
 from .modal import _resolve, speed_matrices
 from .model import LinearModel
+from .units import rpm_to_rad_s
 
 __all__ = ["UnbalanceResponse", "unbalance_response"]
 
@@ -105,7 +106,7 @@ def unbalance_response(
     F = Fc - 1j * Fs
     Q = np.empty((len(speeds), len(idx)), dtype=complex)
     for i, s in enumerate(speeds):
-        W = s * np.pi / 30
+        W = rpm_to_rad_s(s)
         K, C = speed_matrices(m, how, s, "unbalance_response")
         Z = K - W**2 * m.M + 1j * W * (C + W * m.J)
         Q[i] = np.linalg.solve(Z, W**2 * F)[idx]

@@ -406,7 +406,8 @@ def linear_coefficients(x, y) -> tuple[np.ndarray, np.ndarray]:
     Raises
     ------
     ContactError, InputError
-        As :func:`capone_force`.
+        As :func:`capone_force`: a position at or past the wall, a non-finite position or shapes that do not
+        broadcast.
 
     Examples
     --------
@@ -450,7 +451,8 @@ def sigma(
     The paper's bearing (Table 1: eta = 0.04 Pa s, D = 25 mm, L = 10 mm, c = 0.3 mm) at
     3000 rev/min:
 
-    >>> round(sigma(0.04, 3000 * np.pi / 30, 0.025, 0.010, 0.3e-3), 6)
+    >>> from rotorlib.units import rpm_to_rad_s
+    >>> round(sigma(0.04, rpm_to_rad_s(3000), 0.025, 0.010, 0.3e-3), 6)
     0.436332
     """
     for name, v, strict in (
