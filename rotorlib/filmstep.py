@@ -48,8 +48,8 @@ NEWTON_MAXITER = 50
 # limit a run went on at films of a micrometre or less (issue #13: 0.1 kg m at 6,000 rev/min, e/c 0.997, 0.9 um).
 # Measured maxima of e/c over whole runs (the transient too) from the static equilibrium, 200 discarded + 100
 # recorded revolutions at 128 steps per revolution, 600-16,000 rev/min every 50 and every 5-10 around the peaks:
-#   rig, loading condition 1: 0.9506 at 1,695 rev/min (the first critical speed); condition 2: 0.9390 at 6,290;
-#   FEM: 0.9508 at 1,540 (condition 1), 0.9400 at 5,780 (condition 2);
+#   rig, loading condition 1: 0.9506 at 1,695 rev/min (the first critical speed); loading condition 2: 0.9390 at 6,290;
+#   FEM: 0.9508 at 1,540 (loading condition 1), 0.9400 at 5,780 (loading condition 2);
 #   Case 2 (data/case2_muszynska.toml, 600-12,000): 0.694 at 1,400; without unbalance, kicked by 0.01 c: 0.593.
 # The notebooks' other runs stay below that too: 2,000 discarded revolutions 0.9504; 32-1,024 steps per revolution
 # 0.9504; the run-ups of notebook 10 (600-16,000-600 rev/min at 50 and 200 rev/min/s, every step) 0.9502; the
