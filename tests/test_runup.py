@@ -21,7 +21,9 @@ from rotorlib.errors import ContactError, DivergenceError, InputError
 from rotorlib.filmstep import wall_limit as _wall_limit
 from rotorlib.newmark import CONTACT_ECCENTRICITY, integrate
 from rotorlib.paper.rig import loading_condition
-from rotorlib.runup import SpeedProfile, integrate_profile, integrate_profiles, spectrogram, whip_speeds
+from rotorlib.runup import integrate_profile, integrate_profiles
+from rotorlib.runup_spectra import spectrogram, whip_speeds
+from rotorlib.speed_profile import SpeedProfile
 from rotorlib.stability import threshold_speed
 
 C = 0.3e-3  # rig clearance (m)

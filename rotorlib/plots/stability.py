@@ -26,7 +26,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from ..film_coefficients import BearingCoefficients
-from ..runup import Spectrogram, WhipSpeeds
+from ..runup_spectra import Spectrogram, WhipSpeeds
 from ..stability import RigidChart, StabilityMap, Threshold
 from ..units import DISPLACEMENT_UNIT, UM_PER_M
 from .style import FREQUENCY_LABEL, MODE_COLOURS, SPEED_LABEL, TIME_LABEL, ZERO_PEAK_LABEL, subplots
@@ -273,7 +273,8 @@ def plot_spectrogram(sg: Spectrogram, clearance: float, max_hz: float = 150.0, f
 
     Examples
     --------
-    >>> from rotorlib.runup import SpeedProfile, spectrogram
+    >>> from rotorlib.runup_spectra import spectrogram
+    >>> from rotorlib.speed_profile import SpeedProfile
     >>> p = SpeedProfile.up_down(3000, 6000, 300)
     >>> t = np.arange(20_001) / 1000
     >>> sg = spectrogram(1e-5 * np.cos(2 * np.pi * 28 * t) + 1e-6 * np.cos(p.angle(t)), 1000.0, p)
@@ -323,7 +324,8 @@ def plot_whip_hysteresis(items: Mapping[str, tuple[Spectrogram, WhipSpeeds]], cl
 
     Examples
     --------
-    >>> from rotorlib.runup import SpeedProfile, spectrogram, whip_speeds
+    >>> from rotorlib.runup_spectra import spectrogram, whip_speeds
+    >>> from rotorlib.speed_profile import SpeedProfile
     >>> p = SpeedProfile.up_down(3000, 6000, 300)
     >>> t = np.arange(20_001) / 1000
     >>> sg = spectrogram(1e-5 * np.cos(2 * np.pi * 28 * t), 1000.0, p)
