@@ -29,7 +29,7 @@ import numpy as np
 
 from .description import Rotor
 from .errors import InputError, RotorlibError
-from .modal import mode_references, named_at_rest, reference_frequencies
+from .modal import ModeLine, mode_references, named_at_rest, reference_frequencies
 from .newmark import TimeResult, integrate
 from .parameters import (
     PAPER_DEFAULT_SPEED_RPM,
@@ -41,7 +41,7 @@ from .parameters import (
     speed_range,
 )
 from .peaks import Components, find_peaks, name_peaks, named_components
-from .regimes import ModeLine, Regime, classify
+from .regimes import Regime, classify
 from .settings import PROTOCOL
 from .signal import Spectrum, amplitude_spectrum
 from .sweeps import Sweep, sweep

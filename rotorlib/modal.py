@@ -44,7 +44,7 @@ from __future__ import annotations
 import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import scipy.linalg as sla
@@ -54,7 +54,6 @@ from . import checks
 from .description import Rotor
 from .errors import InputError, RotorlibWarning
 from .model import LinearModel, build_model
-from .regimes import ModeLine
 from .units import rpm_to_rad_s
 
 __all__ = [
@@ -63,6 +62,7 @@ __all__ = [
     "CriticalSpeed",
     "FilmsLeftOutWarning",
     "ModalResult",
+    "ModeLine",
     "ModeReferences",
     "campbell",
     "damped_critical_speeds",
@@ -530,6 +530,15 @@ def reference_frequencies(rotor: Rotor, model: str = "lmm") -> tuple[float, floa
     f = modal(rotor, 0.0, model=model, journal="spring").frequencies_hz
     # at rest each lateral mode is an x/y pair: modes 1 and 2 are entries 0 and 2
     return float(f[0]), float(f[2])
+
+
+class ModeLine(NamedTuple):
+    """One mode of the rotor at a speed, as ``modes`` naming reads it (:func:`mode_references`)."""
+
+    label: str  # "mode 1 FW": number within its whirl sense, ascending in frequency
+    freq_hz: float  # damped natural frequency
+    whirl: str  # "FW", "BW" or "--"
+    real: float = float("nan")  # real part of the eigenvalue (1/s)
 
 
 @dataclass(frozen=True)

@@ -39,12 +39,12 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
-from typing import NamedTuple
 
 import numpy as np
 
 from . import checks
 from .errors import InputError
+from .modal import ModeLine
 from .peaks import (
     Components,
     NamedPeak,
@@ -63,7 +63,6 @@ __all__ = [
     "DECAY_FRACTION",
     "KINDS",
     "UNSTABLE_BAND",
-    "ModeLine",
     "Regime",
     "classify",
     "is_category",
@@ -95,15 +94,6 @@ quarter keeps a margin over that."""
 
 _MODE = r"mode \d+ (?:FW|BW|--)"
 _MODE_CATEGORY = re.compile(rf"{_MODE}(?:\+{_MODE})?")
-
-
-class ModeLine(NamedTuple):
-    """One mode of the rotor at a speed, as ``modes`` naming reads it (:func:`rotorlib.sweeps.mode_references`)."""
-
-    label: str  # "mode 1 FW": number within its whirl sense, ascending in frequency
-    freq_hz: float  # damped natural frequency
-    whirl: str  # "FW", "BW" or "--"
-    real: float = float("nan")  # real part of the eigenvalue (1/s)
 
 
 def is_category(category: object) -> bool:

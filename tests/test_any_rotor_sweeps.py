@@ -29,10 +29,10 @@ from rotorlib import load_rotor
 from rotorlib.errors import InputError
 from rotorlib.examples import example_sweep
 from rotorlib.landmarks import involving, landmarks
-from rotorlib.modal import ModeReferences, mode_references
+from rotorlib.modal import ModeLine, ModeReferences, mode_references
 from rotorlib.paper.rig import loading_condition
 from rotorlib.regime_tables import format_regime_table
-from rotorlib.regimes import DECAY_FRACTION, ModeLine, classify
+from rotorlib.regimes import DECAY_FRACTION, classify
 from rotorlib.stability import linear_stability
 from rotorlib.sweeps import Sweep, sweep
 
