@@ -1,64 +1,117 @@
 """rotorlib: reproduce, check and extend a rotordynamics paper on first- and second-mode oil-film instability.
 
-The public API (kept stable for notebooks, scripts and users):
+The public API, grouped by layer; data flows one way, from a rotor's description to its matrices, the analyses
+and their results (figures: :mod:`rotorlib.plots`; the paper's rig: :mod:`rotorlib.paper`):
 
-- :func:`load_rotor` reads a rotor description (TOML, ``data/README.md``);
-- :func:`build_model` assembles the lumped-mass (``"lmm"``) or Timoshenko FEM (``"fem"``) matrices;
-- :func:`modal` and :func:`campbell` give natural frequencies, whirl senses, mode shapes and critical speeds,
-  :func:`damped_critical_speeds` the speeds where a forward mode meets the running speed;
-- :func:`capone_force` is the paper's oil-film force (:mod:`rotorlib.bearings` holds the film models),
-  :func:`static_equilibrium` where every journal sits, :func:`threshold_speed` where the rotor turns unstable;
-- :func:`integrate` runs one speed in time (Newmark), :func:`sweep` many speeds at once (cached), and
-  :func:`format_regime_table` prints a sweep's regimes in the form of the paper's Table 5;
-- :func:`periodic_orbit` finds a periodic orbit by shooting with its Floquet multipliers, :func:`continue_branch`
-  follows it along the speed or a parameter (folds, period doublings, Neimark-Sacker points), and
-  :func:`self_excited_branch` starts a balanced rotor's limit cycle at its Hopf point.
+Description
+    :func:`load_rotor` reads a rotor file (TOML, ``data/README.md``), :func:`rotor_from_dict` builds one from a
+    dict; both give a :class:`Rotor`.
+Matrices
+    :func:`build_model` assembles the lumped-mass (``"lmm"``) or Timoshenko FEM (``"fem"``) :class:`LinearModel`;
+    :func:`rayleigh_coefficients` gives the Rayleigh damping of two stated damping ratios.
+Modal analysis
+    :func:`modal` (:class:`ModalResult`) and :func:`campbell` (:class:`CampbellResult`): natural frequencies, whirl
+    senses, mode shapes and critical speeds; :func:`damped_critical_speeds` where a forward mode meets the running
+    speed; :func:`reference_frequencies` the fn1, fn2 a sweep's lines are named by.
+Oil films, statics, linear stability
+    :func:`capone_force` is the paper's film force (:mod:`rotorlib.bearings` holds the film models),
+    :func:`bearing_coefficients` the films' eight linear coefficients, :func:`static_equilibrium` where every
+    journal sits, :func:`linear_stability` the eigenvalues about it and :func:`threshold_speed` where the rotor
+    turns unstable.
+Time domain
+    :class:`RunSettings` and :data:`PROTOCOL` (steps per revolution, recorded and discarded revolutions);
+    :func:`integrate` one speed (Newmark), :func:`sweep` many speeds at once (a cached :class:`Sweep`);
+    :class:`SpeedProfile` with :func:`integrate_profile` / :func:`integrate_profiles` run-ups and run-downs.
+Periodic orbits
+    :func:`periodic_orbit` (:class:`PeriodicOrbit`) by shooting, with its Floquet multipliers;
+    :func:`continue_branch` follows it in speed or a parameter (a :class:`Branch` with its folds, period doublings
+    and Neimark-Sacker points); :func:`self_excited_branch` starts a balanced rotor's limit cycle at its Hopf point.
+Signals and regimes
+    :func:`amplitude_spectrum` and :func:`cascade` (spectra), :func:`classify` one speed's regime,
+    :func:`format_regime_table` a sweep's regimes in the form of the paper's Table 5 (a sweep's named speeds and
+    ranges: :mod:`rotorlib.landmarks`).
+Atlas
+    :class:`Study` runs sweeps over a grid of parameters (local, on Dask, resumable).
+Errors
+    :class:`RotorlibError` and its kinds :class:`InputError`, :class:`RotorFileError`, :class:`ContactError` (a
+    journal at the bearing wall, with speed and time) and :class:`DivergenceError`.
+
+Examples
+--------
+>>> import rotorlib
+>>> len(rotorlib.__all__)
+40
 """
 
-from .bearings.short import capone_force, capone_jacobian
+from .atlas import Study
+from .bearings.short import capone_force
 from .continuation import Branch, continue_branch, self_excited_branch
 from .description import Rotor
 from .errors import ContactError, DivergenceError, InputError, RotorFileError, RotorlibError
-from .modal import CampbellResult, ModalResult, campbell, damped_critical_speeds, modal
+from .film_coefficients import bearing_coefficients
+from .modal import CampbellResult, ModalResult, campbell, damped_critical_speeds, modal, reference_frequencies
 from .model import LinearModel, build_model, rayleigh_coefficients
 from .newmark import integrate
-from .paper.rig import loading_condition
 from .periodic import PeriodicOrbit, periodic_orbit
 from .regime_tables import format_regime_table
+from .regimes import classify
 from .rotor_file import load_rotor, rotor_from_dict
-from .stability import threshold_speed
+from .runup import integrate_profile, integrate_profiles
+from .settings import PROTOCOL, RunSettings
+from .signal import amplitude_spectrum, cascade
+from .speed_profile import SpeedProfile
+from .stability import linear_stability, threshold_speed
 from .statics import static_equilibrium
 from .sweeps import Sweep, sweep
 
-__all__ = [
-    "Branch",
+__all__ = [  # noqa: RUF022 - grouped by layer, as the docstring lists them
+    # description
+    "Rotor",
+    "load_rotor",
+    "rotor_from_dict",
+    # matrices
+    "LinearModel",
+    "build_model",
+    "rayleigh_coefficients",
+    # modal analysis
     "CampbellResult",
+    "ModalResult",
+    "campbell",
+    "damped_critical_speeds",
+    "modal",
+    "reference_frequencies",
+    # oil films, statics, linear stability
+    "bearing_coefficients",
+    "capone_force",
+    "linear_stability",
+    "static_equilibrium",
+    "threshold_speed",
+    # time domain
+    "PROTOCOL",
+    "RunSettings",
+    "SpeedProfile",
+    "Sweep",
+    "integrate",
+    "integrate_profile",
+    "integrate_profiles",
+    "sweep",
+    # periodic orbits
+    "Branch",
+    "PeriodicOrbit",
+    "continue_branch",
+    "periodic_orbit",
+    "self_excited_branch",
+    # signals and regimes
+    "amplitude_spectrum",
+    "cascade",
+    "classify",
+    "format_regime_table",
+    # atlas
+    "Study",
+    # errors
     "ContactError",
     "DivergenceError",
     "InputError",
-    "LinearModel",
-    "ModalResult",
-    "PeriodicOrbit",
-    "Rotor",
     "RotorFileError",
     "RotorlibError",
-    "Sweep",
-    "build_model",
-    "campbell",
-    "capone_force",
-    "capone_jacobian",
-    "continue_branch",
-    "damped_critical_speeds",
-    "format_regime_table",
-    "integrate",
-    "load_rotor",
-    "loading_condition",
-    "modal",
-    "periodic_orbit",
-    "rayleigh_coefficients",
-    "rotor_from_dict",
-    "self_excited_branch",
-    "static_equilibrium",
-    "sweep",
-    "threshold_speed",
 ]

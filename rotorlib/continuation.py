@@ -303,9 +303,9 @@ def continue_branch(
 
     Examples
     --------
-    >>> from rotorlib import load_rotor, loading_condition
+    >>> from rotorlib import load_rotor
     >>> from rotorlib.periodic import periodic_orbit
-    >>> rig = loading_condition(load_rotor("data/rig.toml"), 1)
+    >>> rig = load_rotor("data/rig.toml")  # the rig file is loading condition 1
     >>> b = continue_branch(periodic_orbit(rig, 1000.0, steps_per_rev=64), 1400.0, step=200.0)
     >>> b.end, [round(v) for v in b.values[[0, -1]]], bool(b.stable.all())
     ('range', [1000, 1400], True)

@@ -557,8 +557,8 @@ def periodic_orbit(
 
     Examples
     --------
-    >>> from rotorlib import load_rotor, loading_condition
-    >>> orb = periodic_orbit(loading_condition(load_rotor("data/rig.toml"), 1), 2000.0, steps_per_rev=64)
+    >>> from rotorlib import load_rotor
+    >>> orb = periodic_orbit(load_rotor("data/rig.toml"), 2000.0, steps_per_rev=64)
     >>> orb.stable, round(orb.period_revs, 6), orb.q.shape
     (True, 1.0, (65, 20))
     """

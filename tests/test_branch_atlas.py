@@ -11,6 +11,7 @@ from rotorlib import branch_atlas as ba_mod
 from rotorlib import paths
 from rotorlib.branch_atlas import branch_atlas
 from rotorlib.errors import InputError, RotorFileError
+from rotorlib.paper import loading_condition
 
 RIG = rl.load_rotor("data/rig.toml")
 SPEEDS = (2500.0, 3000.0)
@@ -24,7 +25,7 @@ def test_lines_are_the_direct_continuations_on_both_schedulers(tmp_path, monkeyp
     (2,685 rev/min at 128 steps: within 30 rev/min at 64)."""
     monkeypatch.setattr(paths, "CACHE", tmp_path)
     sync = branch_atlas(RIG, "phase_deg", [0.0, 180.0], SPEEDS, scheduler="synchronous", cache=False, **KW)
-    start = rl.periodic_orbit(rl.loading_condition(RIG, 1), SPEEDS[0], steps_per_rev=64)
+    start = rl.periodic_orbit(loading_condition(RIG, 1), SPEEDS[0], steps_per_rev=64)
     direct = rl.continue_branch(start, SPEEDS[1], step=100.0)
     line = sync.lines[0]
     assert np.allclose(line.speeds_rpm, direct.speeds_rpm, rtol=0, atol=1e-9)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from rotorlib.errors import InputError
-from rotorlib.paper.table5 import agreement, intervals
+from rotorlib.paper.comparison import agreement, intervals
 from rotorlib.regime_tables import RegimeRow
 
 

@@ -19,11 +19,12 @@ import rotorlib as rl
 from rotorlib.continuation import BranchStoppedWarning, ContinuationError, continue_branch, self_excited_branch
 from rotorlib.errors import InputError
 from rotorlib.hopf import hopf_point, rigid_hopf
+from rotorlib.paper import loading_condition
 from rotorlib.periodic import periodic_orbit
 
 RIG = rl.load_rotor("data/rig.toml")
-LC1 = rl.loading_condition(RIG, 1)
-LC2 = rl.loading_condition(RIG, 2)
+LC1 = loading_condition(RIG, 1)
+LC2 = loading_condition(RIG, 2)
 JEFF = rl.load_rotor("data/jeffcott_two_journals.toml").replace(unbalances=())
 
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from rotorlib import build_model, capone_jacobian, load_rotor, modal, static_equilibrium, sweep
-from rotorlib.bearings.short import sigma_of
+from rotorlib import build_model, load_rotor, modal, static_equilibrium, sweep
+from rotorlib.bearings.short import capone_jacobian, sigma_of
 from rotorlib.errors import InputError
 from rotorlib.examples import example_sweep
 from rotorlib.growth import DECAYING, crossings, decay_ratio, growing_categories, growth_rates, mode_growth_rates

@@ -7,6 +7,7 @@ checked are those git tracks (a scratch notebook or a copy made in JupyterLab is
 
 from __future__ import annotations
 
+import ast
 import importlib.util
 import re
 import subprocess
@@ -14,6 +15,8 @@ import subprocess
 import nbformat
 import pytest
 
+import rotorlib
+import rotorlib.paper
 from rotorlib import paths
 
 spec = importlib.util.spec_from_file_location("nbtool", paths.REPO / "tools" / "nbtool.py")
@@ -37,6 +40,46 @@ NOTEBOOKS = _sources()
 
 def test_there_are_notebooks():
     assert len(NOTEBOOKS) >= 10
+
+
+def _rotorlib_imports(nb) -> list[tuple[str, str | None, str]]:
+    """(module, name, how) of every rotorlib import of a notebook's code; name None for ``import rotorlib...``."""
+    out = []
+    for cell in nbformat.read(nb, as_version=4).cells:
+        if cell.cell_type != "code":
+            continue
+        for node in ast.walk(ast.parse(cell.source)):
+            if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("rotorlib"):
+                out += [(node.module, a.name, a.asname or "") for a in node.names]
+            elif isinstance(node, ast.Import):
+                out += [(a.name, None, a.asname or "") for a in node.names if a.name.startswith("rotorlib")]
+    return out
+
+
+@pytest.mark.parametrize("nb", NOTEBOOKS, ids=[p.name for p in NOTEBOOKS])
+def test_notebook_imports_in_one_style(nb):
+    # the API's names from the top level, the figures as `plots`, the rig's names from rotorlib.paper, the rest from
+    # their modules by name: no `import rotorlib as rl`, no module aliases, no API name fetched from deep inside
+    api, wing = set(rotorlib.__all__), set(rotorlib.paper.__all__)
+    wrong = []
+    for module, name, alias in _rotorlib_imports(nb):
+        if name is None or alias:
+            wrong.append(f"import {module}{' as ' + alias if alias else ''}")
+        elif module == "rotorlib" and name not in api | {"plots"}:
+            wrong.append(f"from rotorlib import {name} (not in the API)")
+        elif module != "rotorlib" and name in api:
+            wrong.append(f"from {module} import {name} (in the API: from rotorlib)")
+        elif module.startswith("rotorlib.paper.") or (module != "rotorlib.paper" and name in wing):
+            wrong.append(f"from {module} import {name} (the rig's: from rotorlib.paper)")
+        elif module.startswith("rotorlib.plots"):
+            wrong.append(f"from {module} import {name} (figures: plots.{name})")
+    assert wrong == []
+
+
+def test_the_api_is_about_forty_names_each_documented():
+    assert 35 <= len(rotorlib.__all__) <= 45
+    assert all(f"`{n}`" in rotorlib.__doc__ for n in rotorlib.__all__ if n != "PROTOCOL") and "PROTOCOL" in \
+        rotorlib.__doc__
 
 
 @pytest.mark.parametrize("nb", NOTEBOOKS, ids=[p.name for p in NOTEBOOKS])

@@ -17,6 +17,7 @@ import pytest
 import rotorlib as rl
 from rotorlib.errors import InputError, RotorFileError, ValidityWarning
 from rotorlib.modal import named_at_rest
+from rotorlib.paper import loading_condition
 from rotorlib.parameters import PAPER_SPEED_RANGE, aliases, apply, parameter, parameters, speed_range
 
 JEFFCOTT_NAMES = ["speed", "unbalance[1].me", "unbalance[1].phase_deg",
@@ -116,7 +117,7 @@ def test_aliases_set_every_value_they_stand_for(rig, jeffcott):
     # the phase of disc 2 from disc 1: relative to disc 1's angle, whatever it is
     turned = rig.with_unbalance(1.1838e-4, (30.0, 30.0))
     assert [u.phase_deg for u in apply(turned, {"phase_deg": 180.0}).unbalances] == [30.0, 210.0]
-    assert apply(rig, {"phase_deg": 180.0}) == rl.loading_condition(rig, 2)
+    assert apply(rig, {"phase_deg": 180.0}) == loading_condition(rig, 2)
     # the bearing[...] spelling is journal[...]
     assert apply(jeffcott, {"bearing[B].viscosity": 0.03}) == apply(jeffcott, {"journal[B].viscosity": 0.03})
 

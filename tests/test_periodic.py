@@ -18,13 +18,14 @@ import pytest
 import rotorlib as rl
 from rotorlib.errors import ContactError, InputError
 from rotorlib.newmark import integrate
+from rotorlib.paper import loading_condition
 from rotorlib.periodic import ConvergenceError, _dof_labels, _Map, periodic_orbit
 from rotorlib.response import unbalance_response
 from rotorlib.stability import eigenvalues
 
 RIG = rl.load_rotor("data/rig.toml")
-LC1 = rl.loading_condition(RIG, 1)
-LC2 = rl.loading_condition(RIG, 2)
+LC1 = loading_condition(RIG, 1)
+LC2 = loading_condition(RIG, 2)
 C = RIG.journal.clearance
 
 

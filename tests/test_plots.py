@@ -22,11 +22,11 @@ from matplotlib.colors import LogNorm, to_hex
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
-import rotorlib as rl
 from rotorlib import paths
 from rotorlib import plots as P
 from rotorlib.errors import InputError
 from rotorlib.newmark import integrate
+from rotorlib.paper import loading_condition
 from rotorlib.paper.data import table5
 from rotorlib.peaks import named_components
 from rotorlib.regime_tables import RegimeRow
@@ -43,12 +43,12 @@ REL = 1e-12  # m -> µm is one multiplication: only float rounding separates plo
 
 @pytest.fixture(scope="module")
 def lc1(rig):
-    return sweep(rl.loading_condition(rig, 1), SPEEDS, revolutions=24, discard=100, steps_per_rev=N, cache=False)
+    return sweep(loading_condition(rig, 1), SPEEDS, revolutions=24, discard=100, steps_per_rev=N, cache=False)
 
 
 @pytest.fixture(scope="module")
 def lc2(rig):
-    return sweep(rl.loading_condition(rig, 2), SPEEDS, revolutions=24, discard=100, steps_per_rev=N, cache=False)
+    return sweep(loading_condition(rig, 2), SPEEDS, revolutions=24, discard=100, steps_per_rev=N, cache=False)
 
 
 @pytest.fixture(scope="module")
@@ -259,7 +259,7 @@ def test_amplitude_frequency_marks_failed_speeds(failed):
 
 def test_amplitude_frequency_linear_response_and_kinds(rig, lc1):
     # Fig. 10: the rig with the journal as a spring, right disc; |Q| is 0-p, 2 |Q| p-p of a harmonic motion
-    lin = unbalance_response(rl.loading_condition(rig, 1), np.arange(600, 8001, 50.0), ["x4", "y4"])
+    lin = unbalance_response(loading_condition(rig, 1), np.arange(600, 8001, 50.0), ["x4", "y4"])
     fig = P.plot_amplitude_frequency(lin, dof="y4", kind="0-p")
     ax = fig.axes[0]
     assert ax.get_ylabel() == "amplitude, 0-peak (µm)"

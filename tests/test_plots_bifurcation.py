@@ -19,9 +19,10 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from rotorlib import load_rotor, loading_condition
+from rotorlib import load_rotor
 from rotorlib.continuation import continue_branch, self_excited_branch
 from rotorlib.errors import InputError
+from rotorlib.paper import loading_condition
 from rotorlib.periodic import periodic_orbit
 from rotorlib.plots import MODE_COLOURS, plot_branches, plot_deviation_growth, plot_multipliers, plot_periodic_orbits
 from rotorlib.plots.bifurcation import EVENT_MARKERS, STABLE_STYLE, UNSTABLE_STYLE

@@ -16,10 +16,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from rotorlib import loading_condition, sweep
+from rotorlib import sweep
 from rotorlib.landmarks import landmarks
+from rotorlib.paper import loading_condition
+from rotorlib.paper.comparison import agreement
 from rotorlib.paper.data import paper_value, table5
-from rotorlib.paper.table5 import agreement
 from rotorlib.response import unbalance_response
 
 SPEEDS = np.arange(600, 16000 + 1, 100)

@@ -48,6 +48,8 @@ if str(REPO) not in sys.path:
 
 import rotorlib as rl  # noqa: E402
 from rotorlib import errors, paths  # noqa: E402
+from rotorlib.bearings import short  # noqa: E402
+from rotorlib.paper import rig as paper_rig  # noqa: E402
 
 OUTCOMES = ("fine", "clear error", "warned", "misleading", "refused valid", "silent wrong", "raw traceback", "hang",
             "data loss")
@@ -546,7 +548,7 @@ def argument_probes() -> Iterator[Probe]:
                 ("n_modes",))
 
     # capone
-    for fn in (rl.capone_force, rl.capone_jacobian):
+    for fn in (rl.capone_force, short.capone_jacobian):
         name = fn.__name__
         for what, args in (("string x", ("0.1", 0, 0, 0)), ("None y", (0, None, 0, 0)), ("NaN dx", (0, 0, math.nan, 0)),
                            ("inf dy", (0, 0, 0, math.inf)), ("dict", ({}, 0, 0, 0)),
@@ -676,9 +678,10 @@ def argument_probes() -> Iterator[Probe]:
     yield Probe("args", "Sweep.merge(1, 2)", lambda fx: rl.Sweep.merge(1, 2), "error", ("Sweep",))
 
     # loading_condition, variants
-    yield from _choice_probes("loading_condition", "loading", lambda fx, v: rl.loading_condition(fx.rig, v),
+    yield from _choice_probes("loading_condition", "loading", lambda fx, v: paper_rig.loading_condition(fx.rig, v),
                               bad=(3, "1", None, 1.5))
-    yield Probe("args", "loading_condition: rotor None", lambda fx: rl.loading_condition(None, 1), "error", ("rotor",))
+    yield Probe("args", "loading_condition: rotor None", lambda fx: paper_rig.loading_condition(None, 1), "error",
+                ("rotor",))
     for what, me, ph in (("me a string", "1e-4", 0.0), ("me None", None, 0.0), ("phase a dict", 1e-4, {"a": 1}),
                          ("me a list of strings", ["a", "b"], 0.0), ("me NaN", math.nan, 0.0),
                          ("phase inf", 1e-4, math.inf), ("me negative", -1e-4, 0.0)):

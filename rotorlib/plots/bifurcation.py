@@ -140,10 +140,10 @@ def plot_branches(
 
     Examples
     --------
-    >>> from rotorlib import load_rotor, loading_condition
+    >>> from rotorlib import load_rotor
     >>> from rotorlib.continuation import continue_branch
     >>> from rotorlib.periodic import periodic_orbit
-    >>> rig = loading_condition(load_rotor("data/rig.toml"), 1)
+    >>> rig = load_rotor("data/rig.toml")  # the rig file is loading condition 1
     >>> b = continue_branch(periodic_orbit(rig, 2500.0, steps_per_rev=32), 2800.0, step=100.0)
     >>> fig = plot_branches({"loading 1": b}, references={"paper": 2730.0})
     >>> ax = fig.axes[0]
@@ -262,9 +262,9 @@ def plot_multipliers(
 
     Examples
     --------
-    >>> from rotorlib import load_rotor, loading_condition
+    >>> from rotorlib import load_rotor
     >>> from rotorlib.periodic import periodic_orbit
-    >>> rig = loading_condition(load_rotor("data/rig.toml"), 1)
+    >>> rig = load_rotor("data/rig.toml")  # the rig file is loading condition 1
     >>> fig = plot_multipliers([periodic_orbit(rig, s, steps_per_rev=32) for s in (2000.0, 2800.0)])
     >>> [a.get_title().split(", ")[:2] for a in fig.axes]
     [['2,000 rev/min', 'stable'], ['2,800 rev/min', 'unstable']]

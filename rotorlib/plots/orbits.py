@@ -49,9 +49,9 @@ def plot_periodic_orbits(
 
     Examples
     --------
-    >>> from rotorlib import load_rotor, loading_condition
+    >>> from rotorlib import load_rotor
     >>> from rotorlib.periodic import periodic_orbit
-    >>> rig = loading_condition(load_rotor("data/rig.toml"), 1)
+    >>> rig = load_rotor("data/rig.toml")  # the rig file is loading condition 1
     >>> fig = plot_periodic_orbits([periodic_orbit(rig, 2000.0, steps_per_rev=32)])
     >>> ax = fig.axes[0]
     >>> ax.get_xlabel(), [ln.get_linestyle() for ln in ax.lines][:1]
