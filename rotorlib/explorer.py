@@ -8,7 +8,7 @@ unbalance of each disc, the phase of disc 2 against disc 1, the journal's cleara
 :func:`compute_state` turns them into the rotor variant, integrates that one speed from its static equilibrium
 (:func:`rotorlib.integrate`, the paper's 200 discarded + 100 recorded revolutions at 128 steps per revolution),
 classifies the motion (:func:`rotorlib.regimes.classify`) and names the spectral lines of the journal's y
-(:func:`rotorlib.signal.named_components`), returning an :class:`ExplorerState`. Lines are named by the
+(:func:`rotorlib.peaks.named_components`), returning an :class:`ExplorerState`. Lines are named by the
 references a sweep of that rotor would use (:meth:`rotorlib.sweeps.Sweep.regimes`, ``references="auto"``): the
 paper's fn1 and fn2 at rest for one oil film with its spring stand-in (the rig), the rotor's own modes at this
 speed, every film linearised there, otherwise (``"mode 1 FW"``...); :func:`compute_cascade` sweeps the same
@@ -289,7 +289,7 @@ class ExplorerState:
         and ``classify`` (regime, spectrum, names).
     modes : tuple of ModeLine or None
         For a rotor named by its modes: the variant's modes at this speed, every film linearised at its static
-        equilibrium (:func:`rotorlib.sweeps.mode_references`), the references for naming lines; the ``fn1`` and
+        equilibrium (:func:`rotorlib.modal.mode_references`), the references for naming lines; the ``fn1`` and
         ``fn2`` of the components are then the lines of the modes :attr:`Regime.mode_labels` names. None for
         the paper's references.
     """
@@ -409,7 +409,7 @@ def compute_state(
     equilibrium at this speed, ``discard`` revolutions of transient, ``revolutions`` recorded; the regime of the
     journal orbit with the references a sweep's ``references="auto"`` rule picks (:mod:`rotorlib.sweeps`): the
     variant's fn1 and fn2 at rest for one oil film with its spring stand-in (the rig), else the variant's modes at
-    this speed (:func:`rotorlib.sweeps.mode_references`, ``"mode 1 FW"``...); the named lines of the journal's y
+    this speed (:func:`rotorlib.modal.mode_references`, ``"mode 1 FW"``...); the named lines of the journal's y
     spectrum (by the modes: ``fn1``, ``fn2`` are the lines of the modes the regime names).
 
     Parameters

@@ -301,7 +301,7 @@ def mode_growth_rates(sweep: Sweep, mode: str, regimes: Sequence[Regime | None] 
     """Growth rate (1/s) of the first- or second-mode line of the departure from period-1 motion, at each speed.
 
     The line is the one :func:`rotorlib.regimes.classify` identifies as the mode (:attr:`Regime.fn1_hz` or
-    :attr:`Regime.fn2_hz`, :func:`rotorlib.signal.observed_modes`, which does not take a combination tone such
+    :attr:`Regime.fn2_hz`, :func:`rotorlib.peaks.observed_modes`, which does not take a combination tone such
     as ``3 fn1`` for a second mode); its rate is :func:`growth_rates` in a band of ``halfwidth_bins`` bins of
     the tail's half-records on each side of it. NaN where the regime shows no such line. With both modes
     unstable, each is followed on its own, where the rate of the whole departure would follow the faster.

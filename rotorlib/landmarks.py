@@ -1,6 +1,6 @@
 """The landmarks of a speed sweep: the turning points, ranges and peaks the paper reads off (Sects. 3.3, 4, 5).
 
-The regime table (:func:`rotorlib.regimes.regime_table`) splits a sweep wherever the category changes; the paper's
+The regime table (:func:`rotorlib.regime_tables.regime_table`) splits a sweep wherever the category changes; the paper's
 text speaks of coarser things: "the first-mode whirl starts at 2,730 rev/min", "a synchronous window follows",
 "the whip starts at 4,720 rev/min and persists", "fn2 appears at 11,700-13,800 rev/min", "point A, the first
 critical speed". This module is the one place where such landmarks are read off a sweep, so that every notebook
@@ -435,7 +435,7 @@ def landmarks(speeds_rpm: Sequence[float] | np.ndarray, regimes: Sequence[Regime
 def unstable_ranges(rows) -> list[tuple[float, float, tuple[str, ...]]]:
     """Speed ranges where a regime table is not synchronous: consecutive unstable rows merged.
 
-    Works on our rows (:class:`rotorlib.regimes.RegimeRow`, from their first to their last computed speed) and on
+    Works on our rows (:class:`rotorlib.regime_tables.RegimeRow`, from their first to their last computed speed) and on
     the paper's (``rotorlib.paper.data.table5``, as printed). Rows of failed speeds (category ``"failed"``) end a
     range without starting one.
 

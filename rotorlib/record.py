@@ -224,7 +224,7 @@ class SpeedRecord:
                           lambda: amplitude_spectrum(self.signal(d), self.steps_per_rev * self.speed_rpm / 60))
 
     def components(self, dof: str | None = None, fn_ref_hz: Sequence[float | None] | None = None) -> Components:
-        """Named lines of :meth:`spectrum` (:func:`rotorlib.signal.named_components`), with ``fn_ref_hz``
+        """Named lines of :meth:`spectrum` (:func:`rotorlib.peaks.named_components`), with ``fn_ref_hz``
         (default the record's) as the references."""
         d = self.dof(dof, "SpeedRecord.components")
         fn = self.fn_ref_hz if fn_ref_hz is None else reference_pair(fn_ref_hz, "SpeedRecord.components")

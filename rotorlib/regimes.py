@@ -19,7 +19,7 @@ Categories (:attr:`Regime.category`)
     over the record (:data:`DECAY_FRACTION`; a transient, never a whirl); ``"other"`` as above.
 
 **Naming by modes** in :func:`classify` (``modes``: the rotor's modes at this speed, any number of them, e.g.
-:meth:`rotorlib.sweeps.ModeReferences.at`): the strongest non-synchronous line belongs to the
+:meth:`rotorlib.modal.ModeReferences.at`): the strongest non-synchronous line belongs to the
 nearest mode (ratio of frequencies closest to 1) of its own whirl sense (forward when ``x + i y``
 turns as ``exp(+i 2 pi f t)`` at it, from the Hann-windowed record; any mode if none has that
 sense), an unstable mode (positive real part) within :data:`UNSTABLE_BAND` first: the mode it grew
@@ -417,7 +417,7 @@ def _mode_lines(modes: Sequence[ModeLine] | None, fn1_hz: float | None, fn2_hz: 
     modes = list(modes)
     if not all(isinstance(m, ModeLine) and np.isfinite(m.freq_hz) and m.freq_hz > 0 for m in modes):
         raise InputError(f"{where}: modes = {modes!r:.80}: allowed: ModeLine entries with frequencies > 0 Hz "
-                         "(rotorlib.sweeps.ModeReferences.at)")
+                         "(rotorlib.modal.ModeReferences.at)")
     return modes
 
 

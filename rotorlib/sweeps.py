@@ -362,7 +362,7 @@ class Sweep:
 
     def regime_table(self, node: int | None = None, regimes: list[Regime | None] | None = None,
                      **kwargs: Any) -> list[RegimeRow]:
-        """Rows in the form of the paper's Table 5 (:func:`rotorlib.regimes.regime_table`).
+        """Rows in the form of the paper's Table 5 (:func:`rotorlib.regime_tables.regime_table`).
 
         A stretch of failed speeds (contact, divergence) becomes its own row of category ``"failed"``, so that no
         row spans a speed that was not computed. Pass ``regimes`` (from :meth:`regimes`) to avoid classifying

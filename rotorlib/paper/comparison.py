@@ -1,8 +1,8 @@
 """Score the agreement of two regime tables over a speed range (ours against the paper's Table 5).
 
 A regime table is a list of speed ranges, each with a category (``"synchronous"``, ``"fn1"``, ``"fn2"``,
-``"fn1+fn2"``, ``"other"``). Our rows (:class:`rotorlib.regimes.RegimeRow`) run from the first to the last computed
-speed of a category; each is taken to cover half a grid step beyond its ends, so that consecutive rows tile the
+``"fn1+fn2"``, ``"other"``). Our rows (:class:`rotorlib.regime_tables.RegimeRow`) run from the first to the last
+computed speed of a category; each is taken to cover half a grid step beyond its ends, so that consecutive rows tile the
 speed axis. The paper's rows (``rotorlib.paper.data.table5``) are intervals as printed.
 
 The score is the fraction of the speed range, in rev/min, where both tables state a category and the categories

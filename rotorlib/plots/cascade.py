@@ -153,7 +153,7 @@ def plot_cascade_map(
     fn_ref_hz
         ``(fn1, fn2)`` references in Hz (either may be None); default a sweep's ``fn_ref_hz``.
     annotate_speeds
-        Swept speeds (rev/min) whose named components (:func:`rotorlib.signal.named_components` of
+        Swept speeds (rev/min) whose named components (:func:`rotorlib.peaks.named_components` of
         that speed's spectrum) are marked and written on the map, the ``max_labels`` strongest each.
     df_hz
         Frequency grid step of :func:`~rotorlib.signal.cascade` (default its finest native resolution).

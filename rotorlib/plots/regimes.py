@@ -128,7 +128,7 @@ def plot_regime_bands(
     rows_by_label
         Label -> rows, drawn top to bottom in the mapping's order, e.g. ``{"LC1 experiment":
         table5(1, "experiment"), "LC1 paper simulation": table5(1, "simulation"), "LC1 rotorlib LMM":
-        sweep.regime_table()}``. Rows are :class:`~rotorlib.regimes.RegimeRow` or dicts with
+        sweep.regime_table()}``. Rows are :class:`~rotorlib.regime_tables.RegimeRow` or dicts with
         ``speed_from_rpm``, ``speed_to_rpm``, ``category`` (:func:`rotorlib.paper.data.table5`); a
         :class:`~rotorlib.sweeps.Sweep` stands for its ``regime_table()`` and has its failed speeds
         marked.

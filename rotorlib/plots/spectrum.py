@@ -38,14 +38,14 @@ def plot_spectrum(
     """One amplitude spectrum (0-peak, µm against Hz) with its named components written at their lines.
 
     The paper's Figs. 20b, 23b and the explorer's spectrum panel. Names are those of a
-    :class:`~rotorlib.signal.Components` (``fr``, ``fn1``, ``fr-fn1``, ``fn1+fn2``, ...); a line's
+    :class:`~rotorlib.peaks.Components` (``fr``, ``fn1``, ``fr-fn1``, ``fn1+fn2``, ...); a line's
     marker and name are black for harmonics of fr, in mode 1's colour when they involve fn1, mode 2's
     for fn2, purple for both.
 
     Parameters
     ----------
     source
-        A 1-D :class:`~rotorlib.signal.Spectrum`; a :class:`~rotorlib.signal.Components` alone (its
+        A 1-D :class:`~rotorlib.signal.Spectrum`; a :class:`~rotorlib.peaks.Components` alone (its
         lines drawn as stems); a :class:`~rotorlib.record.SpeedRecord`, a
         :class:`~rotorlib.newmark.TimeResult` or a ``(sweep, speed_rpm)`` pair, whose
         :meth:`~rotorlib.record.SpeedRecord.spectrum` of ``dof`` is drawn.
@@ -99,7 +99,7 @@ def plot_spectrum(
         label = title if title is not None else f"{rec.speed_rpm:,.0f} rev/min, {d}"
     if comps is not None and not isinstance(comps, Components):
         raise InputError(f"{where}: components is a {type(comps).__name__}: allowed: Components "
-                         "(rotorlib.signal.named_components)")
+                         "(rotorlib.peaks.named_components)")
     named = [p for p in (comps.peaks if comps is not None else []) if p.name is not None]
     shown = named[:max_labels] if annotate else []
     f_top = _top(f_max_hz, shown, fr, spectrum, where)
