@@ -264,8 +264,53 @@ def save_figure(fig: Figure, name: str, folder: str | Path | None = None) -> Pat
     out_dir = Path(paths.FIGURES if folder is None else folder)
     out_dir.mkdir(parents=True, exist_ok=True)
     path = out_dir / f"{stem}.png"
+    _fit_titles(fig)
     fig.savefig(path, format="png", dpi=DPI, metadata={"Software": None})
     return path
+
+
+def _wrapped(text: str) -> str | None:
+    """``text`` broken in two at the ``", "`` nearest its middle (of its longest line); None if it has none."""
+    lines = text.split("\n")
+    i = max(range(len(lines)), key=lambda k: len(lines[k]))
+    line = lines[i]
+    cuts = [k for k in range(len(line)) if line.startswith(", ", k)]
+    if not cuts:
+        return None
+    k = min(cuts, key=lambda c: abs(c - len(line) / 2))
+    lines[i:i + 1] = [line[:k + 1], line[k + 2:]]
+    return "\n".join(lines)
+
+
+def _fit_titles(fig: Figure) -> None:
+    r"""Break every axes title that would run off the figure at its commas, so that no title is cut at the edge.
+
+    A title says what is shown and the case (house style), and a long case does not fit above a narrow panel; the
+    break goes at the comma nearest the middle of the longest line, as often as needed (at most three times).
+
+    Examples
+    --------
+    >>> fig, ax = plt.subplots(figsize=(3, 2))
+    >>> _ = ax.set_title("Spectrum cascade of the journal y, Case 2, me = 0, rotorlib LMM")
+    >>> _fit_titles(fig)
+    >>> ax.get_title().count("\n") >= 1
+    True
+    >>> plt.close(fig)
+    """
+    renderer = fig.canvas.get_renderer()
+    width = fig.bbox.width
+    for ax in fig.axes:
+        for loc in ("center", "left", "right"):
+            for _ in range(3):
+                title = ax.get_title(loc)
+                text = {"center": ax.title, "left": ax._left_title, "right": ax._right_title}[loc]
+                box = text.get_window_extent(renderer)
+                if not title or (box.x0 >= 0 and box.x1 <= width):
+                    break
+                shorter = _wrapped(title)
+                if shorter is None:
+                    break
+                ax.set_title(shorter, loc=loc)
 
 
 _FIGURE = re.compile(r"(?:fig(?:ure)?\.?\s*)?0*(\d{1,2})([a-z]?)", re.IGNORECASE)
