@@ -40,7 +40,7 @@ stand-in (the rig: categories ``synchronous``, ``fn1``, ``fn2``, ``fn1+fn2``, ``
 rotor's own modes at each speed otherwise (``synchronous``, the modes' labels such as ``mode 1 FW`` or
 ``mode 1 FW+mode 2 FW``, ``decaying``, ``other``: the legend lists the mode categories that occur in the study).
 The ``category`` variable holds integer codes, its legend in ``flag_values`` / ``flag_meanings`` (CF: blanks
-within a name become underscores, ``mode_1_FW``); :func:`category_names` reads it back.
+within a name become underscores, ``mode_1_FW``); :class:`rotorlib.atlas_dataset.CategoryLegend` reads it back.
 
 **Reading it.** A line of the atlas is a run-up at one value of the other parameters. :func:`regime_table` gives
 the paper's Table 5 rows of one line; :func:`onsets` the turning points (:func:`rotorlib.landmarks.landmarks`,
@@ -68,7 +68,7 @@ import numpy as np
 
 from . import checks, paths
 from .atlas_cluster import WORKER_TIMEOUT_S, connect, default_scheduler, numba_follows_environment
-from .atlas_dataset import FEATURE_SEP, KIND_CODES, STATUS_NOT_COMPUTED, gather, labelled
+from .atlas_dataset import FEATURE_SEP, KIND_CODES, STATUS_NOT_COMPUTED, CategoryLegend, gather, labelled
 from .atlas_grid import Chunk, cut, resolve
 from .cache import (
     atomic_save_npz,
@@ -92,7 +92,7 @@ from .regimes import KINDS, Regime
 from .settings import PROTOCOL
 from .sweeps import MIN_REVOLUTIONS, Sweep, sweep
 
-__all__ = ["RunReport", "Study", "category_names", "onsets", "regime_table"]
+__all__ = ["RunReport", "Study", "onsets", "regime_table"]
 
 # Speeds per chunk when not given: sweep's own batch size; small enough for load balance and fine-grained resume,
 # large enough that the per-task cost (model, static equilibria, reference modes, scheduling) stays below 2 %.
@@ -579,26 +579,6 @@ class Study:
         return atomic_write(path, lambda tmp: ds.to_netcdf(tmp, engine=engine))
 
 
-def category_names(ds: Any) -> dict[int, str]:
-    """The category of each code of an atlas's ``category`` variable (its ``flag_values`` / ``flag_meanings``).
-
-    Examples
-    --------
-    >>> import xarray as xr
-    >>> ds = xr.Dataset({"category": ("speed_rpm", [0, 1, 2], {"flag_values": [-1, 0, 1, 2, 3, 4],
-    ...                  "flag_meanings": "none synchronous mode_1_FW mode_1_FW+mode_2_FW decaying other"})})
-    >>> category_names(ds)[2]
-    'mode 1 FW+mode 2 FW'
-    """
-    codes = ds["category"]
-    meanings, values = codes.attrs.get("flag_meanings"), codes.attrs.get("flag_values")
-    if meanings is None or values is None:
-        raise InputError("onsets: the category variable has no flag_values / flag_meanings: allowed: a dataset of "
-                         "rotorlib.atlas.Study.dataset")
-    # CF flag meanings are words: a category's blanks were written as underscores (no category holds one)
-    return dict(zip((int(v) for v in values), (m.replace("_", " ") for m in meanings.split()), strict=True))
-
-
 # --------------------------------------------------------------------------------------------------------------
 # Reading the atlas
 # --------------------------------------------------------------------------------------------------------------
@@ -651,12 +631,12 @@ def _line_categories(line: Any) -> list[str | None]:
     """Category names of one atlas line from its integer codes (legend in the variable's attributes); None where
     the point failed."""
     codes = line["category"]
-    names = category_names(line)
+    legend = CategoryLegend.of(codes)
     status = line["status"].values
     if (status == STATUS_NOT_COMPUTED).any():
         raise InputError(f"onsets: {int((status == STATUS_NOT_COMPUTED).sum())} speeds of a line are not computed: "
                          "allowed: a finished study (run it)")
-    return [names[int(c)] if st == 0 else None for c, st in zip(codes.values, status, strict=True)]
+    return [legend.name(int(c)) if st == 0 else None for c, st in zip(codes.values, status, strict=True)]
 
 
 # onset variable of :func:`onsets` -> (Landmarks attribute, long name)
@@ -745,7 +725,7 @@ def onsets(ds: Any, along: str, *, modes: tuple[str, str] | None = None, **sel: 
                          f"each dimension but speed_rpm and {along}")
     speeds = sub["speed_rpm"].values
     lines = [_line_categories(sub.sel({along: v})) for v in sub[along].values]
-    pair = _onset_modes(lines, category_names(sub), modes)
+    pair = _onset_modes(lines, CategoryLegend.of(sub["category"]).names, modes)
     cols: dict[str, list[float]] = {k: [] for k in (*_ONSETS, "fn1_speeds", "fn2_speeds", "failed_speeds")}
     for cats in lines:
         ok = [c is not None for c in cats]
@@ -772,13 +752,13 @@ def onsets(ds: Any, along: str, *, modes: tuple[str, str] | None = None, **sel: 
                                                   "modes": ", ".join(pair)})
 
 
-def _onset_modes(lines: list[list[str | None]], names: dict[int, str],
+def _onset_modes(lines: list[list[str | None]], names: Sequence[str],
                  modes: tuple[str, str] | None) -> tuple[str, str]:
     """What fn1 and fn2 read as (:func:`onsets`): the paper's, the given pair, or the two single modes involved at
     the most points (ties: in the legend's order, the lower mode first)."""
     # every single mode of the legend, also those met only in a pair ("mode 1 FW+mode 2 FW")
-    labels = list(dict.fromkeys(m for c in names.values() if c.startswith("mode ") for m in c.split("+")))
-    if not any(m.startswith("mode ") for m in names.values()) and "decaying" not in names.values():
+    labels = list(dict.fromkeys(m for c in names if c.startswith("mode ") for m in c.split("+")))
+    if not any(m.startswith("mode ") for m in names) and "decaying" not in names:
         return ("fn1", "fn2")  # the paper's names
     if modes is not None:
         return modes  # landmarks refuses a bad pair in its own words

@@ -2,7 +2,7 @@
 
 The codes of its integer variables have their legends in ``flag_values`` / ``flag_meanings`` (CF style); -1: no
 regime (see ``status``). Categories are coded when the dataset is assembled (a rotor named by its modes has its
-own legend: "Naming" in :mod:`rotorlib.atlas`).
+own legend: "Naming" in :mod:`rotorlib.atlas`); :class:`CategoryLegend` reads their legend back.
 """
 
 from __future__ import annotations
@@ -15,15 +15,61 @@ from typing import Any
 
 import numpy as np
 
+from .errors import InputError
 from .parameters import film_name
 from .regimes import CATEGORIES, DECAY_FRACTION, KINDS
 
-__all__: list[str] = []  # rotorlib.atlas's: Study.dataset
+__all__ = ["CategoryLegend"]  # the dataset itself: rotorlib.atlas.Study.dataset
 
 KIND_CODES = {k: i for i, k in enumerate(KINDS)}
 STATUS_MEANINGS = ("not-computed", "ok", "contact", "newton-failure", "non-finite")  # codes -1, 0, 1, 2, 3
 STATUS_NOT_COMPUTED = -1
 FEATURE_SEP = ", "
+
+
+@dataclass(frozen=True)
+class CategoryLegend:
+    """The legend of an atlas's ``category`` codes: the category of each code, in code order (-1, ``"none"``: no
+    regime, first).
+
+    Attributes
+    ----------
+    codes : tuple of int
+    names : tuple of str
+        The category of each of ``codes`` (:attr:`rotorlib.regimes.Regime.category`, or ``"none"``).
+
+    Examples
+    --------
+    >>> import xarray as xr
+    >>> ds = xr.Dataset({"category": ("speed_rpm", [0, 1, 2], {"flag_values": [-1, 0, 1, 2, 3, 4],
+    ...                  "flag_meanings": "none synchronous mode_1_FW mode_1_FW+mode_2_FW decaying other"})})
+    >>> legend = CategoryLegend.of(ds["category"])
+    >>> legend.name(2), legend.categories[:2]
+    ('mode 1 FW+mode 2 FW', ('synchronous', 'mode 1 FW'))
+    """
+
+    codes: tuple[int, ...]
+    names: tuple[str, ...]
+
+    @classmethod
+    def of(cls, category: Any) -> CategoryLegend:
+        """The legend of an atlas's ``category`` variable, from its ``flag_values`` / ``flag_meanings``."""
+        meanings, values = category.attrs.get("flag_meanings"), category.attrs.get("flag_values")
+        if meanings is None or values is None:
+            raise InputError("onsets: the category variable has no flag_values / flag_meanings: allowed: a dataset "
+                             "of rotorlib.atlas.Study.dataset")
+        # CF flag meanings are words: a category's blanks were written as underscores (no category holds one)
+        pairs = sorted(zip((int(v) for v in values), (m.replace("_", " ") for m in meanings.split()), strict=True))
+        return cls(tuple(c for c, _ in pairs), tuple(n for _, n in pairs))
+
+    @property
+    def categories(self) -> tuple[str, ...]:
+        """The categories of codes 0, 1, ... (every one a point can take)."""
+        return tuple(n for c, n in zip(self.codes, self.names, strict=True) if c >= 0)
+
+    def name(self, code: int) -> str:
+        """The category of one code."""
+        return self.names[self.codes.index(code)]
 
 
 @dataclass

@@ -22,7 +22,7 @@ import numpy as np
 from .errors import InputError
 
 __all__ = ["choice", "finite", "fits_in_memory", "keywords", "pair", "positive_int", "real_array", "rotor",
-           "speed_rpm", "speeds", "text_sequence"]
+           "speed_mask", "speed_rpm", "speeds", "text_sequence"]
 
 
 def _fail(where: str, name: str, value: Any, allowed: str) -> InputError:
@@ -158,6 +158,39 @@ def speeds(value: Any, where: str, *, name: str = "speeds_rpm", zero: bool = Fal
         raise InputError(f"{where}: {name}[{i + 1}] = {float(s[i + 1])!r} <= {name}[{i}] = {float(s[i])!r}: "
                          f"allowed: {allowed}")
     return s
+
+
+def speed_mask(speeds: np.ndarray, speed_range: Sequence[float] | None, where: str) -> np.ndarray:
+    """Which ``speeds`` lie in ``speed_range = (low, high)`` rev/min, both ends included (all for None): the
+    ``speed_range`` argument checked against the speeds it selects from (at least one of them).
+
+    Examples
+    --------
+    >>> speed_mask(np.array([1000.0, 2000.0, 3000.0]), (1500, 3000), "here").tolist()
+    [False, True, True]
+    >>> speed_mask(np.array([1000.0, 2000.0]), (5000, 6000), "here")
+    Traceback (most recent call last):
+    ...
+    rotorlib.errors.InputError: here: speed_range = (5000, 6000) rev/min holds no speed: allowed: a range meeting the
+    speeds (1000 to 2000 rev/min)
+    """
+    if speed_range is None:
+        if len(speeds) == 0:
+            raise InputError(f"{where}: no speeds: allowed: at least one speed")
+        return np.ones(len(speeds), dtype=bool)
+    try:
+        lo, hi = (float(v) for v in speed_range)
+    except (TypeError, ValueError):
+        raise InputError(f"{where}: speed_range = {speed_range!r}: allowed: (low, high) in rev/min") from None
+    if not (np.isfinite(lo) and np.isfinite(hi) and lo <= hi):
+        raise InputError(f"{where}: speed_range = {speed_range!r}: allowed: finite (low, high) with low <= high")
+    tol = 1e-9 * max(abs(hi), 1.0)
+    mask = (speeds >= lo - tol) & (speeds <= hi + tol)
+    if not mask.any():
+        span = f"{speeds.min():g} to {speeds.max():g}" if len(speeds) else "none"
+        raise InputError(f"{where}: speed_range = ({lo:g}, {hi:g}) rev/min holds no speed: allowed: a range meeting "
+                         f"the speeds ({span} rev/min)")
+    return mask
 
 
 def positive_int(value: Any, where: str, name: str, *, low: int = 1) -> int:

@@ -37,7 +37,7 @@ from . import checks
 from .errors import InputError
 from .peaks import component_coefficients, component_sort_key
 from .regime_tables import RegimeRow
-from .regimes import CATEGORIES, Regime, is_category
+from .regimes import CATEGORIES, Regime
 from .signal import mask_runs
 
 __all__ = ["Landmarks", "features_over", "involving", "landmarks", "response_peaks", "speed_ranges",
@@ -50,7 +50,7 @@ def _category(regime: Regime | str | None, where: str) -> str | None:
     """The category of one speed: a Regime's, a category given as such (checked), None for a failed speed."""
     if regime is None or isinstance(regime, Regime):
         return None if regime is None else regime.category
-    if is_category(regime):
+    if Regime.is_category(regime):
         return regime
     what = repr(regime) if isinstance(regime, str) else f"a {type(regime).__name__}"
     raise InputError(f"{where} is {what}: allowed: a Regime, a category ({', '.join(CATEGORIES)}, 'decaying' or "
@@ -64,7 +64,7 @@ def involving(regime: Regime | str | None, what: str) -> bool:
     ``"synchronous"`` for ``synchronous`` only (period-1 motion); a mode label (``"mode 1 FW"``, naming by modes)
     for the categories that contain it. ``regime`` is a :class:`~rotorlib.regimes.Regime` (its
     :attr:`~rotorlib.regimes.Regime.category` is read), or a category itself
-    (:func:`rotorlib.regimes.is_category`); a failed speed (None) and a ``"decaying"`` transient involve nothing.
+    (:meth:`rotorlib.regimes.Regime.is_category`); a failed speed (None) and a ``"decaying"`` transient involve nothing.
 
     Examples
     --------
@@ -76,7 +76,7 @@ def involving(regime: Regime | str | None, what: str) -> bool:
     >>> involving("mode 1 FW+mode 2 FW", "mode 2 FW"), involving("decaying", "mode 1 FW")
     (True, False)
     """
-    if what not in _WHAT and not (is_category(what) and what.startswith("mode ") and "+" not in what):
+    if what not in _WHAT and not (Regime.is_category(what) and what.startswith("mode ") and "+" not in what):
         raise InputError(f"involving: what = {what!r}: allowed: one of {', '.join(_WHAT)} or a mode label such as "
                          "'mode 1 FW'")
     cat = _category(regime, "involving: regime")
@@ -379,7 +379,7 @@ def landmarks(speeds_rpm: Sequence[float] | np.ndarray, regimes: Sequence[Regime
     regimes = list(regimes)
     s = _speeds(speeds_rpm, len(regimes), "landmarks")
     if (not isinstance(modes, tuple) or len(modes) != 2 or modes[0] == modes[1]
-            or not all(m in ("fn1", "fn2") or (is_category(m) and m.startswith("mode ") and "+" not in m)
+            or not all(m in ("fn1", "fn2") or (Regime.is_category(m) and m.startswith("mode ") and "+" not in m)
                        for m in modes)):
         raise InputError(f"landmarks: modes = {modes!r}: allowed: two different mode names, ('fn1', 'fn2') or "
                          "labels such as ('mode 1 FW', 'mode 2 FW')")

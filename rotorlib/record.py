@@ -13,9 +13,9 @@ Contents
 :class:`CascadeRows`
     Spectra over a range of speeds on one grid, a failed speed a NaN row marked as such (from
     :meth:`rotorlib.sweeps.Sweep.cascade_rows`, or :meth:`CascadeRows.of_cascade` of a computed cascade).
-:func:`default_dof`, :func:`reference_pair`, :func:`speed_mask`, :func:`thin`
-    The rules they share: the journal's y by default, (fn1, fn2) with None for an unknown one, the speeds of a
-    ``speed_range``, evenly spread rows.
+:func:`default_dof`, :func:`reference_pair`, :func:`thin`
+    The rules they share: the journal's y by default, (fn1, fn2) with None for an unknown one, evenly spread rows
+    (the speeds of a ``speed_range``: :func:`rotorlib.checks.speed_mask`).
 """
 
 from __future__ import annotations
@@ -32,7 +32,7 @@ from .peaks import Components, named_components
 from .regimes import Regime, classify
 from .signal import Cascade, Spectrum, amplitude_spectrum, cascade, poincare_points
 
-__all__ = ["CascadeRows", "SpeedRecord", "default_dof", "reference_pair", "speed_mask", "thin"]
+__all__ = ["CascadeRows", "SpeedRecord", "default_dof", "reference_pair", "thin"]
 
 
 def default_dof(dofs: Sequence[str], journal_node: int | None) -> str:
@@ -70,33 +70,6 @@ def reference_pair(fn_ref_hz: Sequence[float | None] | None, where: str) -> tupl
     if any(f is not None and f <= 0 for f in out):
         raise InputError(f"{where}: fn_ref_hz = {fn_ref_hz!r}: allowed: frequencies > 0 Hz or None")
     return out  # type: ignore[return-value]
-
-
-def speed_mask(speeds: np.ndarray, speed_range: Sequence[float] | None, where: str) -> np.ndarray:
-    """Which ``speeds`` lie in ``speed_range = (low, high)`` rev/min, both ends included (all for None).
-
-    Examples
-    --------
-    >>> speed_mask(np.array([1000.0, 2000.0, 3000.0]), (1500, 3000), "here").tolist()
-    [False, True, True]
-    """
-    if speed_range is None:
-        if len(speeds) == 0:
-            raise InputError(f"{where}: no speeds: allowed: at least one speed")
-        return np.ones(len(speeds), dtype=bool)
-    try:
-        lo, hi = (float(v) for v in speed_range)
-    except (TypeError, ValueError):
-        raise InputError(f"{where}: speed_range = {speed_range!r}: allowed: (low, high) in rev/min") from None
-    if not (np.isfinite(lo) and np.isfinite(hi) and lo <= hi):
-        raise InputError(f"{where}: speed_range = {speed_range!r}: allowed: finite (low, high) with low <= high")
-    tol = 1e-9 * max(abs(hi), 1.0)
-    mask = (speeds >= lo - tol) & (speeds <= hi + tol)
-    if not mask.any():
-        span = f"{speeds.min():g} to {speeds.max():g}" if len(speeds) else "none"
-        raise InputError(f"{where}: speed_range = ({lo:g}, {hi:g}) rev/min holds no speed: allowed: a range meeting "
-                         f"the speeds ({span} rev/min)")
-    return mask
 
 
 def thin(n: int, max_rows: int | None) -> np.ndarray:
@@ -294,7 +267,7 @@ class CascadeRows(NamedTuple):
         """
         fn = reference_pair(fn_ref_hz, where)
         speeds = np.asarray(source.speeds_rpm, dtype=float)
-        mask = speed_mask(speeds, speed_range, where)
+        mask = checks.speed_mask(speeds, speed_range, where)
         freq = np.asarray(source.freq_hz, dtype=float)
         f_max = _default_f_max(speeds[mask].max() / 60, fn) if f_max_hz is None else float(f_max_hz)
         if not f_max > 0:
@@ -319,7 +292,7 @@ def sweep_cascade_rows(speeds_rpm: np.ndarray, ok: np.ndarray, signals: np.ndarr
     n_samples)`` of ``dof``); see there."""
     if max_lines is not None:
         max_lines = checks.positive_int(max_lines, where, "max_lines", low=2)
-    sel = np.flatnonzero(speed_mask(speeds_rpm, speed_range, where))
+    sel = np.flatnonzero(checks.speed_mask(speeds_rpm, speed_range, where))
     good = ok[sel]
     if not good.any():
         raise InputError(f"{where}: every speed in the range failed ({len(sel)} speeds, see sweep.errors): "

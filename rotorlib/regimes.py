@@ -65,7 +65,6 @@ __all__ = [
     "UNSTABLE_BAND",
     "Regime",
     "classify",
-    "is_category",
     "poincare_period",
     "whirl_or_whip",
 ]
@@ -94,18 +93,6 @@ quarter keeps a margin over that."""
 
 _MODE = r"mode \d+ (?:FW|BW|--)"
 _MODE_CATEGORY = re.compile(rf"{_MODE}(?:\+{_MODE})?")
-
-
-def is_category(category: object) -> bool:
-    """Whether ``category`` is one :attr:`Regime.category` can take (the paper's, ``"decaying"`` or mode labels).
-
-    Examples
-    --------
-    >>> [is_category(c) for c in ("fn1", "decaying", "mode 1 FW", "mode 1 FW+mode 2 FW", "whirl")]
-    [True, True, True, True, False]
-    """
-    return isinstance(category, str) and (category in CATEGORIES or category == "decaying"
-                                          or _MODE_CATEGORY.fullmatch(category) is not None)
 
 
 @dataclass(frozen=True)
@@ -162,6 +149,18 @@ class Regime:
     mode_labels: tuple[str | None, str | None] | None = None
     growth_rate: float | None = None
     line_ratio: float | None = None
+
+    @staticmethod
+    def is_category(category: object) -> bool:
+        """Whether ``category`` is one :attr:`category` can take (the paper's, ``"decaying"`` or mode labels).
+
+        Examples
+        --------
+        >>> [Regime.is_category(c) for c in ("fn1", "decaying", "mode 1 FW", "mode 1 FW+mode 2 FW", "whirl")]
+        [True, True, True, True, False]
+        """
+        return isinstance(category, str) and (category in CATEGORIES or category == "decaying"
+                                              or _MODE_CATEGORY.fullmatch(category) is not None)
 
     @property
     def decaying(self) -> bool:

@@ -23,6 +23,7 @@ from .description import Rotor
 from .errors import InputError
 from .modal import _resolve, speed_matrices
 from .model import LinearModel
+from .record import default_dof
 from .units import rpm_to_rad_s
 
 __all__ = ["UnbalanceResponse", "unbalance_response"]
@@ -43,6 +44,12 @@ class UnbalanceResponse:
     speeds_rpm: np.ndarray
     dofs: tuple[str, ...]
     Q: np.ndarray
+
+    @property
+    def default_dof(self) -> str:
+        """The DOF a figure takes when none is named: the first y, else the first DOF
+        (:func:`rotorlib.record.default_dof`, no journal)."""
+        return default_dof(self.dofs, None)
 
     def amplitude(self, dof: str) -> np.ndarray:
         """Amplitude |Q| (m) of one DOF against speed (half the peak-to-peak of that coordinate)."""

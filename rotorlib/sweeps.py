@@ -162,6 +162,20 @@ class Sweep:
                              "allowed: a rotor with one; use Sweep.journal_nodes and name the node")
         return nodes[0]
 
+    @property
+    def default_dof(self) -> str:
+        """The DOF an analysis takes when none is named: the journal's y for a rotor with one oil film, else the
+        first recorded y, else the first DOF (:func:`rotorlib.record.default_dof`).
+
+        Examples
+        --------
+        >>> from rotorlib.examples import example_sweep
+        >>> example_sweep().default_dof
+        'y5'
+        """
+        nodes = self.journal_nodes
+        return default_dof(self.dofs, nodes[0] if len(nodes) == 1 else None)
+
     def clearance_at(self, node: int | None = None) -> float:
         """Radial clearance (m) of the film at ``node`` (default: the only film); the smallest film's elsewhere.
 
@@ -263,9 +277,8 @@ class Sweep:
         ([1000.0, 3000.0, 4000.0, 6000.0], [True, False, True, True], 6, 'y5')
         """
         where = "Sweep.cascade_rows"
-        nodes = self.journal_nodes
         if dof is None:
-            dof = default_dof(self.dofs, nodes[0] if len(nodes) == 1 else None)
+            dof = self.default_dof
         elif dof not in self.dofs:
             raise InputError(f"{where}: DOF {dof!r} was not recorded: allowed: {', '.join(self.dofs)}")
         fn = reference_pair(self.fn_ref_hz if fn_ref_hz is None else fn_ref_hz, where)

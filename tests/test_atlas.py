@@ -36,13 +36,14 @@ import xarray as xr
 
 import rotorlib as rl
 from rotorlib import atlas, atlas_cluster, cache
-from rotorlib.atlas import Study, category_names, onsets, regime_table
+from rotorlib.atlas import Study, onsets, regime_table
+from rotorlib.atlas_dataset import CategoryLegend
 from rotorlib.description import rotor_from_plain
 from rotorlib.errors import CacheWarning, InputError, RotorlibError
 from rotorlib.landmarks import landmarks
 from rotorlib.modal import mode_references
 from rotorlib.paper.rig import loading_condition
-from rotorlib.regimes import CATEGORIES, KINDS, is_category
+from rotorlib.regimes import CATEGORIES, KINDS, Regime
 from rotorlib.sweeps import sweep
 
 SPEEDS = [2000.0, 3000.0, 5000.0]
@@ -166,14 +167,14 @@ def test_jeffcott_atlas_matches_direct_sweeps():
     study.run(scheduler="synchronous")
     ds = study.dataset()
     assert ds.attrs["journal_node"] == 3 and ds.attrs["film"] == "journal[B]" and ds.peak_to_peak.attrs["dof"] == "y3"
-    names = category_names(ds)
+    legend = CategoryLegend.of(ds.category)
     for c in (45e-6, 50e-6):
         s = sweep(j.with_journal("A", clearance=c), SPEEDS, dofs=("x3", "y3"), cache=False, progress=False, **TINY)
         line = ds.sel({"journal[A].clearance": c})
         np.testing.assert_array_equal(line.peak_to_peak.values, s.peak_to_peak("y3"))
         regs = s.regimes(3)
         assert s.reference_rule() == "modes"
-        assert [names[int(k)] for k in line.category.values] == [r.category for r in regs]
+        assert [legend.name(int(k)) for k in line.category.values] == [r.category for r in regs]
         assert line.kind.values.tolist() == [KINDS.index(r.kind) for r in regs]
         for name in ("sub_hz", "fn1_hz", "fn2_hz", "growth_rate", "line_ratio"):
             want = [np.nan if getattr(r, name) is None else getattr(r, name) for r in regs]
@@ -193,17 +194,17 @@ def test_jeffcott_atlas_categories_are_its_modes_names(tmp_path):
     study.run(scheduler="synchronous")
     ds = xr.open_dataset(study.to_netcdf(tmp_path / "jeffcott.nc"))  # the legend as a file holds it
     assert ds.attrs["references"] == "modes" and np.isnan(ds.attrs["fn1_ref_hz"])
-    names = category_names(ds)
-    legend = [names[k] for k in sorted(names)]
-    present = {names[int(k)] for k in np.unique(ds.category.values)}
+    codes = CategoryLegend.of(ds.category)
+    legend = list(codes.names)
+    present = {codes.name(int(k)) for k in np.unique(ds.category.values)}
     # the fixed categories of naming by modes, and between them exactly the mode categories that occur
     assert legend[:2] == ["none", "synchronous"] and legend[-2:] == ["decaying", "other"]
     modal = [c for c in legend if c.startswith("mode ")]
-    assert modal and set(modal) <= present and all(is_category(c) for c in modal)
+    assert modal and set(modal) <= present and all(Regime.is_category(c) for c in modal)
     assert not present & set(CATEGORIES[1:4])  # no paper name (fn1, fn2, fn1+fn2)
     for c in clearances:
         growing = [m.label for m in mode_references(j.with_journal("A", clearance=c), [5000.0]).at(0) if m.real > 0]
-        assert names[int(ds.category.sel({"speed_rpm": 5000.0, "journal[A].clearance": c}))] == growing[0]
+        assert codes.name(int(ds.category.sel({"speed_rpm": 5000.0, "journal[A].clearance": c}))) == growing[0]
     # onsets read the modes: by default the whirl mode is the one involved at the most points
     o = onsets(ds, "journal[A].clearance")
     assert o.attrs["modes"].startswith("mode 1 FW, ")

@@ -12,7 +12,6 @@ from matplotlib.figure import Figure
 
 from .. import checks
 from ..errors import InputError
-from ..record import default_dof, speed_mask
 from ..response import UnbalanceResponse
 from ..sweeps import Sweep
 from ..units import UM_PER_M
@@ -53,14 +52,12 @@ def _curve(item: Any, dof: str | None, kind: str, k: int, where: str) -> _Curve:
     if isinstance(item, Sweep):
         if kind != "p-p":
             raise InputError(f"{where}: kind = {kind!r} for a Sweep: allowed: 'p-p' (Sweep.peak_to_peak)")
-        nodes = item.journal_nodes
-        d = _dof(item.dofs, dof, where) if dof is not None else default_dof(item.dofs, nodes[0] if len(nodes) == 1
-                                                                             else None)
+        d = _dof(item.dofs, dof, where) if dof is not None else item.default_dof
         model = str(item.inputs.get("model", "")).upper() if isinstance(item.inputs, Mapping) else ""
         return _Curve(np.asarray(item.speeds_rpm, dtype=float), item.peak_to_peak(d),
                       item.speeds_rpm[~item.ok], f"rotorlib {model}, {d}" if model else d, d)
     if isinstance(item, UnbalanceResponse):
-        d = _dof(item.dofs, dof, where) if dof is not None else default_dof(item.dofs, None)
+        d = _dof(item.dofs, dof, where) if dof is not None else item.default_dof
         # q = Re(Q exp(i Omega t)): |Q| is the zero-to-peak amplitude of that coordinate, 2 |Q| its peak-to-peak
         amp = item.amplitude(d) * (2.0 if kind == "p-p" else 1.0)
         return _Curve(np.asarray(item.speeds_rpm, dtype=float), amp, np.array([]), f"linear response {d}", d)
@@ -179,11 +176,11 @@ def _in_range(curves: list[_Curve], speed_range: Sequence[float], where: str) ->
     masks = []
     for c in curves:
         try:
-            masks.append(speed_mask(c.speeds, speed_range, where))
+            masks.append(checks.speed_mask(c.speeds, speed_range, where))
         except InputError:
             masks.append(np.zeros(len(c.speeds), dtype=bool))
     if not any(m.any() for m in masks):
-        speed_mask(np.concatenate([c.speeds for c in curves]), speed_range, where)  # raises, with the span
+        checks.speed_mask(np.concatenate([c.speeds for c in curves]), speed_range, where)  # raises, with the span
     lo, hi = (float(v) for v in speed_range)
     return [c._replace(speeds=c.speeds[m], amplitude=c.amplitude[m], failed=c.failed[(c.failed >= lo)
                                                                                        & (c.failed <= hi)])

@@ -32,6 +32,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
+from ..atlas_dataset import CategoryLegend
 from ..errors import InputError
 from ..regimes import CATEGORIES
 from ..units import DISPLACEMENT_UNIT, UM_PER_M
@@ -83,14 +84,12 @@ _MARKERS = ("o", "s", "^", "D", "v")
 
 
 def _categories(da: Any) -> list[str]:
-    """The category of each code 0, 1, ... of an atlas's ``category`` variable (:func:`rotorlib.atlas.category_names`);
-    the paper's when the variable has no legend (a dataset made by hand)."""
-    from ..atlas import category_names
-
+    """The category of each code 0, 1, ... of an atlas's ``category`` variable (its
+    :class:`~rotorlib.atlas_dataset.CategoryLegend`); the paper's when the variable has no legend (a dataset made by
+    hand)."""
     if "flag_meanings" not in da.attrs:
         return list(CATEGORIES)
-    names = category_names(da.to_dataset(name="category"))
-    return [names[k] for k in sorted(names) if k >= 0]
+    return list(CategoryLegend.of(da).categories)
 
 
 def _plane(ds: Any, var: str, y: str, sel: Mapping[str, float], where: str) -> tuple[Any, Any]:
@@ -163,8 +162,8 @@ def plot_category_map(ds: Any, y: str, ax: Axes | None = None, *, y_ref: float |
     Notes
     -----
     Cells are coloured by :func:`category_colour` (the paper's categories: :data:`rotorlib.plots.CATEGORY_COLOURS`),
-    the categories read off the dataset's legend (:func:`rotorlib.atlas.category_names`: the paper's for the rig,
-    the modes' names for a rotor named by its modes); a point without a regime (failed, or not computed in a
+    the categories read off the dataset's legend (:class:`rotorlib.atlas_dataset.CategoryLegend`: the paper's for
+    the rig, the modes' names for a rotor named by its modes); a point without a regime (failed, or not computed in a
     partial dataset) is left blank, and a failed one carries a cross.
 
     Examples

@@ -15,7 +15,7 @@ from matplotlib.patches import Patch
 
 from ..errors import InputError
 from ..regime_tables import RegimeRow
-from ..regimes import CATEGORIES, is_category
+from ..regimes import CATEGORIES, Regime
 from ..sweeps import Sweep
 from .style import (
     FAILED_LABEL,
@@ -85,7 +85,7 @@ def _bands_of(value: Any, label: str, where: str) -> tuple[list[_Band], np.ndarr
         else:
             raise InputError(f"{where}: {label!r} row {k} is a {type(r).__name__}: allowed: RegimeRow or a Table 5 "
                              "dict")
-        if not is_category(cat):
+        if not Regime.is_category(cat):
             raise InputError(f"{where}: {label!r} row {k} has category {cat!r}: allowed: one of {CATEGORIES}, "
                              "'decaying' or a mode label such as 'mode 1 FW'")
         if not (np.isfinite(lo) and np.isfinite(hi) and lo <= hi):

@@ -27,7 +27,7 @@ from matplotlib.figure import Figure
 
 from .. import paths
 from ..errors import InputError
-from ..regimes import CATEGORIES, is_category
+from ..regimes import CATEGORIES, Regime
 from ..units import DISPLACEMENT_UNIT
 
 __all__ = [
@@ -115,9 +115,9 @@ def category_colour(category: str) -> str:
     >>> category_colour("fn1"), category_colour("mode 1 FW"), category_colour("mode 1 BW")
     ('#1f77b4', '#1f77b4', '#8fbbda')
     """
-    if not is_category(category):
+    if not Regime.is_category(category):
         raise InputError(f"category_colour: {category!r}: allowed: a regime category (one of {CATEGORIES}, "
-                         "'decaying' or a mode label such as 'mode 1 FW'; rotorlib.regimes.is_category)")
+                         "'decaying' or a mode label such as 'mode 1 FW'; rotorlib.regimes.Regime.is_category)")
     if category in CATEGORY_COLOURS:
         return to_hex(CATEGORY_COLOURS[category])
     if category == "decaying":
