@@ -11,6 +11,11 @@ unbalance makes the integration of one speed diverge, for the failed-speed marks
 
 from __future__ import annotations
 
+import ast
+import importlib
+import inspect
+from pathlib import Path
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -600,3 +605,26 @@ def test_figure_name():
     with pytest.raises(InputError) as e:
         P.figure_name("7", "--")
     one_line(e)
+
+
+def test_plotting_imports_no_computing_function():
+    # the figures only draw: from the rest of rotorlib they take result types (their methods and properties carry
+    # the analysis), constants, and the modules of argument checks, units, paths and errors; never a function
+    allowed_modules = {"checks", "units", "paths", "errors"}
+    found = {}
+    for path in sorted((Path(P.__file__).parent).glob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):  # lazy imports inside functions too
+            if isinstance(node, ast.Import):
+                assert not any(a.name.startswith("rotorlib") for a in node.names), path.name
+            elif isinstance(node, ast.ImportFrom) and (node.level >= 2 or (node.module or "").startswith("rotorlib")):
+                module = importlib.import_module(f"rotorlib.{node.module}" if node.level else node.module) \
+                    if node.module else importlib.import_module("rotorlib")
+                for a in node.names:
+                    obj = getattr(module, a.name)
+                    if inspect.ismodule(obj):
+                        ok = a.name in allowed_modules
+                    else:
+                        ok = inspect.isclass(obj) or not callable(obj)
+                    found[f"{path.name}: {a.name}"] = ok
+    assert "amplitude.py: Sweep" in found  # the walk sees the imports
+    assert [k for k, ok in found.items() if not ok] == []
