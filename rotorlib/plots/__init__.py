@@ -1,14 +1,14 @@
 """Figures: the project's only plotting package (the numerical modules never import matplotlib).
 
 Every figure function takes a result object of an analysis, draws on a new figure (or on ``ax``) in the house style
-(:mod:`~rotorlib.plots.style`) and returns the :class:`~matplotlib.figure.Figure`; :func:`save_figure` writes it to
+(:mod:`~rotorlib.plots.house`) and returns the :class:`~matplotlib.figure.Figure`; :func:`save_figure` writes it to
 :data:`rotorlib.paths.FIGURES` as a deterministic PNG. Plotting only draws: what a figure shows is computed by the
 library, on the result types themselves (:class:`~rotorlib.record.SpeedRecord` for one speed,
 :meth:`~rotorlib.sweeps.Sweep.cascade_rows` and :meth:`~rotorlib.sweeps.Sweep.regimes` for a sweep).
 
 Modules, by figure family
 -------------------------
-:mod:`~rotorlib.plots.style`
+:mod:`~rotorlib.plots.house`
     :data:`STYLE`, colours, :func:`use_style`, :func:`style`, :func:`subplots`, :func:`save_figure`,
     :func:`figure_name`
 :mod:`~rotorlib.plots.modal`
@@ -44,22 +44,7 @@ from .derivation import (
     plot_newmark_vs_dop853,
     plot_step_study,
 )
-from .modal import plot_campbell, plot_mode_shapes
-from .onespeed import plot_orbit, plot_orbits_and_poincare, plot_poincare, plot_waveform
-from .orbits import plot_criticality, plot_deviation_growth, plot_periodic_orbits
-from .regimes import plot_regime_bands
-from .spectrum import plot_spectrum
-from .stability import (
-    plot_bearing_coefficients,
-    plot_critical_passage,
-    plot_decay_and_growth,
-    plot_rigid_chart,
-    plot_spectrogram,
-    plot_stability_map,
-    plot_whip_hysteresis,
-)
-from .statics import plot_equilibrium_locus
-from .style import (
+from .house import (
     CATEGORY_COLOURS,
     DECAYING_COLOUR,
     DISPLACEMENT_UNIT,
@@ -80,6 +65,21 @@ from .style import (
     subplots,
     use_style,
 )
+from .modal import plot_campbell, plot_mode_shapes
+from .onespeed import plot_orbit, plot_orbits_and_poincare, plot_poincare, plot_waveform
+from .orbits import plot_criticality, plot_deviation_growth, plot_periodic_orbits
+from .regimes import plot_regime_bands
+from .spectrum import plot_spectrum
+from .stability import (
+    plot_bearing_coefficients,
+    plot_critical_passage,
+    plot_decay_and_growth,
+    plot_rigid_chart,
+    plot_spectrogram,
+    plot_stability_map,
+    plot_whip_hysteresis,
+)
+from .statics import plot_equilibrium_locus
 
 __all__ = [
     "CATEGORY_COLOURS",

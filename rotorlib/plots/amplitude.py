@@ -15,7 +15,7 @@ from ..errors import InputError
 from ..response import UnbalanceResponse
 from ..sweeps import Sweep
 from ..units import UM_PER_M
-from .style import (
+from .house import (
     HALO,
     PP_LABEL,
     SPEED_LABEL,

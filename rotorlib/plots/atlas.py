@@ -1,4 +1,4 @@
-"""Figures of a regime atlas (notebook 11, issue #9), in the house style of :mod:`rotorlib.plots.style`.
+"""Figures of a regime atlas (notebook 11, issue #9), in the house style of :mod:`rotorlib.plots.house`.
 
 Each function takes a dataset of :meth:`rotorlib.atlas.Study.dataset` (or the onsets of
 :func:`rotorlib.atlas.onsets`), draws on a new figure (or on the axes given) and returns the
@@ -36,7 +36,7 @@ from ..atlas_dataset import CategoryLegend
 from ..errors import InputError
 from ..regimes import CATEGORIES
 from ..units import DISPLACEMENT_UNIT, UM_PER_M
-from .style import (
+from .house import (
     FAILED_LABEL,
     FAILED_STYLE,
     MODE_COLOURS,

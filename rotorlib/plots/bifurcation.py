@@ -1,5 +1,5 @@
 """Figures of branches of periodic orbits and their multipliers (notebook 13), in the house style of
-:mod:`rotorlib.plots.style`.
+:mod:`rotorlib.plots.house`.
 
 Each function takes result objects of :mod:`rotorlib.periodic` and :mod:`rotorlib.continuation` (it computes
 nothing), draws on a new figure (or on the axes given) and returns the :class:`~matplotlib.figure.Figure`; save it
@@ -31,7 +31,7 @@ from ..continuation import Bifurcation, Branch
 from ..errors import InputError
 from ..periodic import PeriodicOrbit
 from ..units import DISPLACEMENT_UNIT, UM_PER_M
-from .style import MODE_COLOURS, SPEED_LABEL, subplots
+from .house import MODE_COLOURS, SPEED_LABEL, subplots
 
 __all__ = [
     "EVENT_MARKERS",

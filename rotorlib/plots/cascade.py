@@ -21,7 +21,7 @@ from ..record import CascadeRows, SpeedRecord
 from ..signal import Cascade
 from ..sweeps import Sweep
 from ..units import DISPLACEMENT_UNIT, UM_PER_M
-from .style import (
+from .house import (
     DARK_HALO,
     FAILED_LABEL,
     FAILED_STYLE,

@@ -26,7 +26,7 @@ from ..errors import InputError
 from ..film_checks import OcvirkComparison
 from ..model import LinearModel
 from ..verification import Dop853Comparison, LinearResponseCheck
-from .style import subplots
+from .house import subplots
 
 __all__ = [
     "plot_capone_vs_ocvirk",

@@ -12,7 +12,7 @@ from matplotlib.lines import Line2D
 
 from ..errors import InputError
 from ..modal import CampbellResult, ModalResult
-from .style import FREQUENCY_LABEL, SPEED_LABEL, check_legend, mode_colour, new_axes, place_legend
+from .house import FREQUENCY_LABEL, SPEED_LABEL, check_legend, mode_colour, new_axes, place_legend
 
 __all__ = ["plot_campbell", "plot_mode_shapes"]
 

@@ -21,7 +21,7 @@ from ..record import SpeedRecord
 from ..regimes import Regime
 from ..sweeps import Sweep
 from ..units import DISPLACEMENT_UNIT, UM_PER_M
-from .style import MODE_COLOURS, TIME_LABEL, check_legend, mode_colour, new_axes, place_legend, styled, subplots
+from .house import MODE_COLOURS, TIME_LABEL, check_legend, mode_colour, new_axes, place_legend, styled, subplots
 
 __all__ = ["as_record", "plot_orbit", "plot_orbits_and_poincare", "plot_poincare", "plot_waveform"]
 

@@ -29,7 +29,7 @@ from ..errors import InputError
 from ..hopf import RigidCriticality
 from ..periodic import PeriodicOrbit
 from .bifurcation import STABLE_STYLE, UNSTABLE_STYLE, orbits_by_label
-from .style import MODE_COLOURS, subplots
+from .house import MODE_COLOURS, subplots
 
 __all__ = ["plot_criticality", "plot_deviation_growth", "plot_periodic_orbits"]
 

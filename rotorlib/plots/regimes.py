@@ -17,7 +17,7 @@ from ..errors import InputError
 from ..regime_tables import RegimeRow
 from ..regimes import CATEGORIES, Regime
 from ..sweeps import Sweep
-from .style import (
+from .house import (
     FAILED_LABEL,
     FAILED_STYLE,
     SPEED_LABEL,

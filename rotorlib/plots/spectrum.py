@@ -14,8 +14,8 @@ from ..errors import InputError
 from ..peaks import Components
 from ..signal import Spectrum
 from ..units import UM_PER_M
+from .house import FREQUENCY_LABEL, HALO, ZERO_PEAK_LABEL, component_colour, new_axes, styled
 from .onespeed import Source, as_record
-from .style import FREQUENCY_LABEL, HALO, ZERO_PEAK_LABEL, component_colour, new_axes, styled
 
 __all__ = ["plot_spectrum"]
 

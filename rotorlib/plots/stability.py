@@ -29,7 +29,7 @@ from ..film_coefficients import BearingCoefficients
 from ..runup_spectra import Spectrogram, WhipSpeeds
 from ..stability import RigidChart, StabilityMap, Threshold
 from ..units import DISPLACEMENT_UNIT, UM_PER_M
-from .style import FREQUENCY_LABEL, MODE_COLOURS, SPEED_LABEL, TIME_LABEL, ZERO_PEAK_LABEL, subplots
+from .house import FREQUENCY_LABEL, MODE_COLOURS, SPEED_LABEL, TIME_LABEL, ZERO_PEAK_LABEL, subplots
 
 __all__ = [
     "plot_bearing_coefficients",

@@ -12,7 +12,7 @@ from matplotlib.patches import Arc, Circle
 
 from ..errors import InputError
 from ..statics import StaticEquilibrium
-from .style import HALO, MODE_COLOURS, check_legend, new_axes, place_legend, styled
+from .house import HALO, MODE_COLOURS, check_legend, new_axes, place_legend, styled
 
 __all__ = ["plot_equilibrium_locus"]
 
