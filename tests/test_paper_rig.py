@@ -82,8 +82,5 @@ def test_no_general_module_imports_the_paper():
     general = [p for p in ROTORLIB.rglob("*.py") if "paper" not in p.relative_to(ROTORLIB).parts]
     assert general
     offenders = {str(p.relative_to(ROTORLIB)): sorted(m for m in _imports(p) if m.startswith("rotorlib.paper"))
-                 for p in general if p.name != "__init__.py" or p.parent != ROTORLIB}
-    assert {k: v for k, v in offenders.items() if v} == {}
-    # the top-level package re-exports loading_condition only (the lead regroups the API)
-    top = sorted(m for m in _imports(ROTORLIB / "__init__.py") if m.startswith("rotorlib.paper"))
-    assert top == ["rotorlib.paper.rig", "rotorlib.paper.rig.loading_condition"]
+                 for p in general}
+    assert {k: v for k, v in offenders.items() if v} == {}  # the top-level package included: its API is general
