@@ -155,7 +155,7 @@ def plot_newmark_convergence(linear: LinearResponseCheck, halving: Mapping[float
         ax1.loglog(steps, [linear.errors[n][i] for n in linear.steps], "o-", label=f"{spd:.0f} rev/min")
     first = linear.errors[linear.steps[0]].max()
     ax1.loglog(steps, first * (steps / steps[0]) ** -2, "k:", label="slope −2")
-    ax1.axhline(target, **_TARGET)
+    ax1.axhline(target, **_TARGET, label=f"target {target:g}")
     ax1.set(xlabel="steps per revolution", ylabel="relative error of the 1x amplitude",
             title="(a) Linear rotor against the frequency domain")
     _step_axis(ax1, linear.steps)
@@ -171,8 +171,9 @@ def plot_newmark_convergence(linear: LinearResponseCheck, halving: Mapping[float
     ax2.legend()
     d = np.asarray(drift, dtype=float)
     ax3.semilogy(np.arange(1, d.size), np.maximum(d[1:], 1e-17), lw=0.6)
-    ax3.axhline(drift_target, **_TARGET)
+    ax3.axhline(drift_target, **_TARGET, label=f"target {drift_target:g}")
     ax3.set(xlabel="step", ylabel="|E / E0 − 1|", title=f"(c) Undamped energy{drift_title}")
+    ax3.legend()
     return fig
 
 
@@ -203,7 +204,7 @@ def plot_newmark_vs_dop853(comparison: Dop853Comparison, period_two: np.ndarray 
         for k, n in enumerate(d.steps):
             ax1.semilogy(revs, d.per_revolution[spd, n], ls, marker="o", ms=3, color=f"C{k}",
                          label=f"{spd:.0f} rev/min, {n} steps")
-    ax1.axhline(target, **_TARGET)
+    ax1.axhline(target, **_TARGET, label=f"issue #3 target {target:g}")
     if period_two is not None:
         ax1b = ax1.twinx()
         ax1b.plot(revs, np.asarray(period_two)[: d.revolutions], "k:", lw=1.2)
@@ -248,9 +249,9 @@ def plot_step_study(studies: Mapping[int, StepStudy], chosen: int | None = 128, 
         for i, spd in enumerate(st.speeds_rpm):
             ax.loglog(steps, [max(st.pp_error(n)[i], 1e-7) for n in st.steps], "o-", label=f"{spd:.0f} rev/min")
         ax.loglog(steps, 0.1 * (steps / 32.0) ** -2, "k:", label="slope −2")
-        ax.axhline(target, **_TARGET)
+        ax.axhline(target, **_TARGET, label=f"target {target:.0%}")
         if chosen is not None:
-            ax.axvline(chosen, color="grey", lw=0.8, ls="--")
+            ax.axvline(chosen, color="grey", lw=0.8, ls="--", label=f"chosen: {chosen} steps")
         ax.set(xlabel="steps per revolution", title=f"Peak-to-peak error against {st.reference_steps:,} steps, LC{lc}")
         _step_axis(ax, st.steps)
     axes[0].set_ylabel("relative peak-to-peak error (larger of x, y)")
