@@ -234,17 +234,17 @@ class ExplorerSettings:
     def describe(self) -> str:
         """One line: the configuration in the paper's units."""
         if not isinstance(self.phase_deg, tuple):  # the paper's shape
-            return (f"u1 = {self.me[0]:.3e} kg m, u2 = {self.me[1]:.3e} kg m, phase {self.phase_deg:g} deg, "
+            return (f"me1 = {self.me[0]:.3e} kg m, me2 = {self.me[1]:.3e} kg m, phase {self.phase_deg:g} deg, "
                     f"c = {self.clearance * 1e6:.3g} µm, η = {self.viscosity:.3g} Pa s")
         return "; ".join(self._lines())
 
     def _lines(self) -> list[str]:
         """The configuration, a few lines of at most 46 characters (the text panel's width)."""
         if not isinstance(self.phase_deg, tuple):  # the paper's shape
-            return [f"u1 = {self.me[0]:.3e} kg m, u2 = {self.me[1]:.3e} kg m",
+            return [f"me1 = {self.me[0]:.3e} kg m, me2 = {self.me[1]:.3e} kg m",
                     f"phase of disc 2: {self.phase_deg:g} deg",
                     f"c = {self.clearance * 1e6:.3g} µm, η = {self.viscosity:.3g} Pa s"]
-        lines = [f"u{i} = {m:.3e} kg m at {p:g} deg" for i, (m, p) in enumerate(zip(self.me, self.phase_deg,
+        lines = [f"me{i} = {m:.3e} kg m at {p:g} deg" for i, (m, p) in enumerate(zip(self.me, self.phase_deg,
                                                                                        strict=True), 1)]
         cs = self.clearance if isinstance(self.clearance, tuple) else (self.clearance,)
         vs = self.viscosity if isinstance(self.viscosity, tuple) else (self.viscosity,)

@@ -311,7 +311,7 @@ def test_jeffcott_settings_are_its_parameters(jeffcott):
     lines = compute_state(jeffcott, replace(s, viscosity=(0.02, -0.02)), **RUN)
     assert not lines.ok and "with_journal: journal['B'].viscosity = -0.02: allowed: a number > 0" in lines.error
     text = lines.summary()
-    assert "  u1 = 2.000e-04 kg m at 0 deg" in text and "  journal[B]: c = 50 µm, η = -0.02 Pa s" in text
+    assert "  me1 = 2.000e-04 kg m at 0 deg" in text and "  journal[B]: c = 50 µm, η = -0.02 Pa s" in text
     assert max(len(line) for line in text.splitlines() if "not computed" not in line) <= 46
     with pytest.raises(InputError, match=r"^explorer: me = \(0\.0001, 0\.0002\): allowed: a tuple of 1 values "
                                          r"\(one per unbalance\)$"):
