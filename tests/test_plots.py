@@ -628,3 +628,22 @@ def test_plotting_imports_no_computing_function():
                     found[f"{path.name}: {a.name}"] = ok
     assert "amplitude.py: Sweep" in found  # the walk sees the imports
     assert [k for k, ok in found.items() if not ok] == []
+
+
+def test_save_figure_breaks_a_title_that_runs_off_the_figure_whatever_its_canvas(tmp_path):
+    # a bare Figure (the explorer's: no pyplot canvas) and a pyplot one: the long title is broken at a comma and the
+    # short one left alone, so no title is cut at the figure's edge
+    from matplotlib.figure import Figure
+
+    long = "Spectrum cascade of the journal y, Case 2, me = 0 (offset 1e-2 c, 1,000 + 100 revolutions), rotorlib LMM"
+    for fig in (Figure(figsize=(9, 3)), plt.figure(figsize=(9, 3))):
+        a, b = fig.subplots(1, 2)
+        a.set_title(long)
+        b.set_title("short")
+        P.save_figure(fig, "t", tmp_path)
+        assert a.get_title().replace(",\n", ", ") == long  # only broken, not reworded
+        assert "\n" in a.get_title() and b.get_title() == "short"
+        fig.draw_without_rendering()  # at the figure's own dpi again (savefig drew it at DPI)
+        box = a.title.get_window_extent()
+        assert box.x0 >= 0 and box.x1 <= fig.bbox.width
+    plt.close("all")

@@ -297,20 +297,22 @@ def _fit_titles(fig: Figure) -> None:
     True
     >>> plt.close(fig)
     """
-    renderer = fig.canvas.get_renderer()
     width = fig.bbox.width
-    for ax in fig.axes:
-        for loc in ("center", "left", "right"):
-            for _ in range(3):
-                title = ax.get_title(loc)
-                text = {"center": ax.title, "left": ax._left_title, "right": ax._right_title}[loc]
-                box = text.get_window_extent(renderer)
-                if not title or (box.x0 >= 0 and box.x1 <= width):
-                    break
+    for _ in range(3):  # a break can make the layout shrink the axes again: lay out, look, break, three times
+        fig.draw_without_rendering()
+        changed = False
+        for ax in fig.axes:
+            for loc, text in (("center", ax.title), ("left", ax._left_title), ("right", ax._right_title)):
+                title = text.get_text()
+                box = text.get_window_extent()  # the figure's own renderer, whatever canvas it has
+                if not title or (box.x0 >= 0 and box.x1 <= width and box.width <= 1.15 * ax.bbox.width):
+                    continue
                 shorter = _wrapped(title)
-                if shorter is None:
-                    break
-                ax.set_title(shorter, loc=loc)
+                if shorter is not None:
+                    ax.set_title(shorter, loc=loc)
+                    changed = True
+        if not changed:
+            return
 
 
 _FIGURE = re.compile(r"(?:fig(?:ure)?\.?\s*)?0*(\d{1,2})([a-z]?)", re.IGNORECASE)
