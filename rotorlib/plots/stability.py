@@ -136,7 +136,8 @@ def plot_stability_map(sm: StabilityMap, thresholds: Sequence[Threshold] = (), m
     ad.set_ylim(lo, 1.5)
     for i, th in enumerate(thresholds):
         for a in (af, ad):
-            a.axvline(th.speed_rpm, color=MODE_COLOURS[2 + i], ls="--", lw=1.2)
+            a.axvline(th.speed_rpm, color=MODE_COLOURS[2 + i], ls="--", lw=1.2,
+                      label=f"threshold {th.speed_rpm:,.0f} rev/min" if a is af else None)
         ad.annotate(f"{th.speed_rpm:.0f} rev/min\n{th.whirl_hz:.1f} Hz", (th.speed_rpm, lo), xytext=(4, 6),
                     textcoords="offset points", fontsize=7.5, color=MODE_COLOURS[2 + i])
     for a in (af, ad):
@@ -299,10 +300,12 @@ def plot_spectrogram(sg: Spectrogram, clearance: float, max_hz: float = 150.0, f
         order = np.argsort(s)
         mesh = ax.pcolormesh(s[order], f, amp[sel][order].T, norm=norm, shading="nearest", cmap="viridis",
                              rasterized=True)
-        ax.plot(s[order], s[order] / 60, ":", color="w", lw=1)
-        ax.plot(s[order], s[order] / 120, "--", color="w", lw=0.8)
-        for fn in fn_hz:
-            ax.axhline(fn, color="orange", lw=0.8, ls="-.")
+        first = ax is axes[0]  # one legend, on the run-up panel
+        ax.plot(s[order], s[order] / 60, ":", color="w", lw=1, label="1x" if first else None)
+        ax.plot(s[order], s[order] / 120, "--", color="w", lw=0.8, label="0.5x" if first else None)
+        for k, fn in enumerate(fn_hz, 1):
+            ax.axhline(fn, color="orange", lw=0.8, ls="-.", label=(f"fn{k}" if len(fn_hz) > 1 else "fn")
+                       if first and k <= 2 else None)
         ax.set_xlim(s.min(), s.max())
         ax.set_ylim(0, max_hz)
         ax.set_xlabel(f"{SPEED_LABEL}, {label}")
@@ -311,6 +314,8 @@ def plot_spectrogram(sg: Spectrogram, clearance: float, max_hz: float = 150.0, f
     axes[0].set_ylabel(FREQUENCY_LABEL)
     if mesh is not None:
         fig.colorbar(mesh, ax=axes, label=ZERO_PEAK_LABEL, shrink=0.9)
+    if axes[0].get_legend_handles_labels()[0]:
+        axes[0].legend(loc="upper left", fontsize=7.5)
     if title:
         fig.suptitle(title)
     return fig
@@ -340,7 +345,7 @@ def plot_whip_hysteresis(items: Mapping[str, tuple[Spectrogram, WhipSpeeds]], cl
     >>> down = spectrogram(1e-5 * np.cos(2 * np.pi * 28 * t), 1000.0, SpeedProfile.ramp(6000, 3000, 150))
     >>> fig = plot_whip_hysteresis({"down": (down, whip_speeds(down, 28.0, 1e-6))}, 3e-4)
     >>> [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
-    ['down', 'run-down']
+    ['down', 'run-down', 'whip threshold']
     >>> plt.close(fig)
     """
     if ax is None:
@@ -362,13 +367,15 @@ def plot_whip_hysteresis(items: Mapping[str, tuple[Spectrogram, WhipSpeeds]], cl
                 ax.plot([v], [w.threshold * UM_PER_M], marker, color=colour, ms=8, mec="k", zorder=5)
                 drawn.add(marker)
         ax.axhline(w.threshold * UM_PER_M, color=colour, ls=":", lw=0.8)
+        drawn.add("threshold")
     ax.set_yscale("log")
     ax.set_xlabel(SPEED_LABEL)
     ax.set_ylabel(f"subsynchronous amplitude near fn1, 0-peak ({DISPLACEMENT_UNIT})")
     keys = [(1, Line2D([], [], color="k", ls="-", label="run-up")),
             (-1, Line2D([], [], color="k", ls="--", label="run-down")),
             ("^", Line2D([], [], ls="", marker="^", color="k", label="onset (up)")),
-            ("v", Line2D([], [], ls="", marker="v", color="k", label="offset (down)"))]
+            ("v", Line2D([], [], ls="", marker="v", color="k", label="offset (down)")),
+            ("threshold", Line2D([], [], color="k", ls=":", lw=0.8, label="whip threshold"))]
     handles = ax.get_legend_handles_labels()[0] + [h for k, h in keys if k in drawn]
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
     return fig
