@@ -57,6 +57,7 @@ import numpy as np
 
 from .description import Rotor
 from .errors import InputError, RotorlibError
+from .units import rpm_to_rad_s
 
 __all__ = ["PAPER_DEFAULT_SPEED_RPM", "PAPER_SPEED_RANGE", "Parameter", "aliases", "apply", "film_name",
            "is_paper_shape", "parameter", "parameters", "speed_range"]
@@ -276,7 +277,7 @@ def _me_reference(rotor: Rotor, top_rpm: float) -> float:
     mes = [u.me for u in rotor.unbalances if u.me > 0]
     if mes:
         return max(mes)
-    return _total_mass(rotor) * G25 / (top_rpm * math.pi / 30)
+    return _total_mass(rotor) * G25 / rpm_to_rad_s(top_rpm)
 
 
 def aliases(rotor: Rotor) -> dict[str, Parameter]:

@@ -189,8 +189,9 @@ def printed_rayleigh_coefficients(n1: float, n2: float, xi1: float, xi2: float) 
     --------
     The printed pair does not give back the ratios it was asked for:
 
+    >>> from rotorlib.units import rpm_to_rad_s
     >>> a, b = printed_rayleigh_coefficients(1716.0, 6300.0, 0.02, 0.04)
-    >>> [round(r, 3) for r in rayleigh_ratios(a, b, np.pi / 30 * np.array([1716.0, 6300.0]))]
+    >>> [round(r, 3) for r in rayleigh_ratios(a, b, rpm_to_rad_s(np.array([1716.0, 6300.0])))]
     [0.897, 0.245]
     """
     _rpm_pair(n1, n2, "printed_rayleigh_coefficients")
@@ -206,8 +207,9 @@ def rayleigh_coefficients_rpm(n1: float, n2: float, xi1: float, xi2: float) -> t
     Examples
     --------
     >>> from rotorlib import rayleigh_coefficients
+    >>> from rotorlib.units import rpm_to_rad_s
     >>> a, b = rayleigh_coefficients_rpm(1716.0, 6300.0, 0.02, 0.04)
-    >>> ar, br = rayleigh_coefficients(1716.0 * np.pi / 30, 6300.0 * np.pi / 30, 0.02, 0.04)
+    >>> ar, br = rayleigh_coefficients(rpm_to_rad_s(1716.0), rpm_to_rad_s(6300.0), 0.02, 0.04)
     >>> bool(np.isclose(a, ar, rtol=1e-12)), bool(np.isclose(b, br, rtol=1e-12))
     (True, True)
     """
