@@ -279,9 +279,9 @@ class CascadeRows(NamedTuple):
         return cls(speeds[rows[pick]], freq[keep], amp, np.ones(len(pick), dtype=bool), fn, dof, int(mask.sum()))
 
 
-def _default_f_max(fr_max: float, fn_ref: tuple[float | None, float | None]) -> float:
+def _default_f_max(fr_max: float, fn_ref_hz: tuple[float | None, float | None]) -> float:
     """1.25 times the larger of the highest rotation frequency and the references: every line of interest shown."""
-    return 1.25 * max([fr_max, *(f for f in fn_ref if f is not None)])
+    return 1.25 * max([fr_max, *(f for f in fn_ref_hz if f is not None)])
 
 
 def sweep_cascade_rows(speeds_rpm: np.ndarray, ok: np.ndarray, signals: np.ndarray, steps_per_rev: int,

@@ -97,7 +97,7 @@ def test_frequency_map_marks_the_natural_frequencies_on_the_colour_bar():
     fig = plot_quantity_map(ds, "sub_hz", "phase_deg", no_value="no subsynchronous line")
     cbar = fig.axes[1]
     assert cbar.get_ylabel() == "strongest subsynchronous line (Hz)"
-    assert [ln.get_ydata()[0] for ln in cbar.lines] == [28.5]  # fn2_ref 102 Hz is above the largest value
+    assert [ln.get_ydata()[0] for ln in cbar.lines] == [28.5]  # fn2_ref_hz 102 Hz is above the largest value
     assert not isinstance(_mesh(fig.axes[0]).norm, LogNorm)
     fig = plot_quantity_map(ds, "sub_hz", "phase_deg", vmax=110.0)
     assert sorted(ln.get_ydata()[0] for ln in fig.axes[1].lines) == [28.5, 102.0]

@@ -14,7 +14,7 @@ from ..errors import InputError
 
 __all__ = ["LOADING_CONDITIONS", "loading_condition", "require_two_disc_rotor"]
 
-# Sect. 4 and Fig. 9: phases of the unbalances of discs 1 and 2 (deg); magnitudes u1 = u2 from the description
+# Sect. 4 and Fig. 9: phases of the unbalances of discs 1 and 2 (deg); magnitudes me1 = me2 from the description
 LOADING_CONDITIONS = {1: (0.0, 0.0), 2: (0.0, 180.0)}
 
 

@@ -265,11 +265,11 @@ def plot_critical_passage(runs: Mapping[str, tuple[np.ndarray, np.ndarray]], ste
     return fig
 
 
-def plot_spectrogram(sg: Spectrogram, clearance: float, max_hz: float = 150.0, fn_hz: Sequence[float] = (),
+def plot_spectrogram(sg: Spectrogram, clearance: float, max_hz: float = 150.0, fn_ref_hz: Sequence[float] = (),
                      floor: float = 1e-4, title: str | None = None) -> Figure:
     """Cascade of a run-up (left, speed rising) and run-down (right, speed falling) as amplitude maps (0-peak, µm).
 
-    The 1x and 0.5x lines follow the running speed; ``fn_hz`` (e.g. fn1, fn2) are drawn as horizontal lines.
+    The 1x and 0.5x lines follow the running speed; ``fn_ref_hz`` (e.g. fn1, fn2) are drawn as horizontal lines.
     Amplitudes below ``floor`` times the ``clearance`` (m) are clipped; the colour scale is logarithmic.
 
     Examples
@@ -279,7 +279,7 @@ def plot_spectrogram(sg: Spectrogram, clearance: float, max_hz: float = 150.0, f
     >>> p = SpeedProfile.up_down(3000, 6000, 300)
     >>> t = np.arange(20_001) / 1000
     >>> sg = spectrogram(1e-5 * np.cos(2 * np.pi * 28 * t) + 1e-6 * np.cos(p.angle(t)), 1000.0, p)
-    >>> fig = plot_spectrogram(sg, 3e-4, fn_hz=(28.6,))
+    >>> fig = plot_spectrogram(sg, 3e-4, fn_ref_hz=(28.6,))
     >>> [a.get_xlabel() for a in fig.axes[:2]]
     ['speed (rev/min), run-up', 'speed (rev/min), run-down']
     >>> plt.close(fig)
@@ -303,8 +303,8 @@ def plot_spectrogram(sg: Spectrogram, clearance: float, max_hz: float = 150.0, f
         first = ax is axes[0]  # one legend, on the run-up panel
         ax.plot(s[order], s[order] / 60, ":", color="w", lw=1, label="1x" if first else None)
         ax.plot(s[order], s[order] / 120, "--", color="w", lw=0.8, label="0.5x" if first else None)
-        for k, fn in enumerate(fn_hz, 1):
-            ax.axhline(fn, color="orange", lw=0.8, ls="-.", label=(f"fn{k}" if len(fn_hz) > 1 else "fn")
+        for k, fn in enumerate(fn_ref_hz, 1):
+            ax.axhline(fn, color="orange", lw=0.8, ls="-.", label=(f"fn{k}" if len(fn_ref_hz) > 1 else "fn")
                        if first and k <= 2 else None)
         ax.set_xlim(s.min(), s.max())
         ax.set_ylim(0, max_hz)
