@@ -4,6 +4,7 @@ quick ``tools/run_notebooks.py`` never writes into the tracked ``figures/``."""
 
 from __future__ import annotations
 
+import asyncio
 import base64
 import copy
 import importlib.util
@@ -244,3 +245,33 @@ def test_nbtool_clean_writes_its_quick_figures_outside_figures(tmp_path, monkeyp
     nbtool.clean(path)
     assert (tmp_path / "build" / "figures-quick" / "tiny.png").exists()
     assert nbtool.problems(path) == []
+
+
+class _Channel:
+    """A kernel channel whose message is there from the third poll on, recording each poll's timeout."""
+
+    def __init__(self):
+        self.asked = []
+
+    async def get_msg(self, timeout=None):
+        self.asked.append(timeout)
+        if len(self.asked) < 3:
+            raise run_notebooks.Empty
+        return {"msg_type": "execute_reply"}
+
+
+def test_a_long_wait_for_a_reply_polls_in_slices_to_the_same_deadline():
+    # nbclient#312: one long poll can sleep through a reply that has arrived; short polls read it
+    ch = _Channel()
+    run_notebooks.poll_in_slices(ch, slice_s=0.5)
+    assert asyncio.run(ch.get_msg(timeout=3600)) == {"msg_type": "execute_reply"}
+    assert len(ch.asked) == 3 and all(0 < t <= 0.5 for t in ch.asked)
+    ch = _Channel()
+    run_notebooks.poll_in_slices(ch, slice_s=0.5)
+    assert asyncio.run(ch.get_msg(timeout=None)) == {"msg_type": "execute_reply"}  # no deadline: slices forever
+    assert ch.asked == [0.5, 0.5, 0.5]
+    ch = _Channel()
+    run_notebooks.poll_in_slices(ch, slice_s=0.5)
+    with pytest.raises(run_notebooks.Empty):  # the deadline still holds: a reply that never comes times out
+        asyncio.run(ch.get_msg(timeout=0))
+    assert ch.asked == [0.0]

@@ -16,12 +16,14 @@ in the figure folder must be listed (no stale files), or the command fails.
 from __future__ import annotations
 
 import argparse
+import asyncio
 import os
 import re
 import sys
 import time
 from collections.abc import Mapping
 from pathlib import Path
+from queue import Empty
 
 import nbformat
 from nbclient import NotebookClient
@@ -67,6 +69,38 @@ def listed_figures(readme: Path) -> list[str]:
     return re.findall(r"`([\w.-]+\.png)`", readme.read_text())
 
 
+def poll_in_slices(channel, slice_s: float = 1.0) -> None:
+    """Make ``channel.get_msg(timeout)`` wait in polls of at most ``slice_s`` seconds, to the same deadline.
+
+    A widget cell can leave nbclient waiting on a reply that has arrived: a send on the same socket consumes the
+    wake-up of the one long poll, and the client sleeps until the cell's timeout (jupyter/nbclient#312; notebook 08
+    hung so once in ``make figures``). Each new poll looks at the socket's queue first, so the reply is read within
+    ``slice_s``.
+    """
+    get = channel.get_msg
+
+    async def get_msg(timeout: float | None = None, **kwargs):
+        deadline = None if timeout is None else time.monotonic() + timeout
+        while True:
+            left = slice_s if deadline is None else max(0.0, deadline - time.monotonic())
+            try:
+                return await get(timeout=min(slice_s, left), **kwargs)
+            except Empty:
+                if deadline is not None and time.monotonic() >= deadline:
+                    raise
+            await asyncio.sleep(0)  # let the other channel's poller run between slices
+
+    channel.get_msg = get_msg
+
+
+def _sliced_polls(client: NotebookClient):
+    """nbclient's notebook-start hook (its kernel client exists then): both channels it waits on poll in slices."""
+    def hook(notebook) -> None:
+        poll_in_slices(client.kc.shell_channel)
+        poll_in_slices(client.kc.iopub_channel)
+    return hook
+
+
 def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("only", nargs="*", help="notebook number prefixes to run (default: all)")
@@ -99,6 +133,7 @@ def main(argv: list[str]) -> int:
         nb = nbformat.read(p, as_version=4)
         client = NotebookClient(nb, timeout=3600, kernel_name="python3",
                                 resources={"metadata": {"path": str(NOTEBOOKS)}})
+        client.on_notebook_start = _sliced_polls(client)
         try:
             client.execute()
         except Exception as exc:  # report which notebook and keep the executed copy for inspection
