@@ -264,6 +264,8 @@ def save_figure(fig: Figure, name: str, folder: str | Path | None = None) -> Pat
     out_dir = Path(paths.FIGURES if folder is None else folder)
     out_dir.mkdir(parents=True, exist_ok=True)
     path = out_dir / f"{stem}.png"
+    # its layout pass is also the one constrained layout needs to converge: saved after one pass only, a legend
+    # placed outside the axes is cut at the figure's edge (sec2_equilibrium_locus was)
     _fit_titles(fig)
     fig.savefig(path, format="png", dpi=DPI, metadata={"Software": None})
     return path
