@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from rotorlib import build_model, load_rotor, modal, rayleigh_coefficients
+from rotorlib import build_model, modal, rayleigh_coefficients
 from rotorlib.bearings.short import capone_force
 from rotorlib.errors import InputError
 from rotorlib.film_checks import random_film_states
@@ -24,11 +24,6 @@ from rotorlib.paper.formulas import (
     stiffness_from_coefficients,
     with_printed_gyroscopic_sign,
 )
-
-
-@pytest.fixture(scope="module")
-def rig():
-    return load_rotor("data/rig.toml")
 
 
 def _well_formed() -> list[str]:

@@ -26,11 +26,6 @@ from rotorlib.statics import static_equilibrium
 
 
 @pytest.fixture(scope="module")
-def rig():
-    return load_rotor("data/rig.toml")
-
-
-@pytest.fixture(scope="module")
 def two():
     return load_rotor("data/jeffcott_two_journals.toml")
 

@@ -22,11 +22,6 @@ from rotorlib.paper.rig import LOADING_CONDITIONS, loading_condition, require_tw
 ROTORLIB = Path(__file__).resolve().parent.parent / "rotorlib"
 
 
-@pytest.fixture(scope="module")
-def rig():
-    return load_rotor("data/rig.toml")
-
-
 @pytest.mark.parametrize("loading, phases", [(1, [0.0, 0.0]), (2, [0.0, 180.0])])
 def test_loading_sets_the_phases_and_keeps_the_magnitudes(rig, loading, phases):
     r = loading_condition(rig, loading)

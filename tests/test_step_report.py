@@ -6,15 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from rotorlib import load_rotor
 from rotorlib.convergence import StepStudy, step_study
 from rotorlib.errors import InputError
 from rotorlib.step_report import choose_steps, format_grid_study, format_step_table, record_window_change
-
-
-@pytest.fixture(scope="module")
-def rig():
-    return load_rotor("data/rig.toml")
 
 
 @pytest.fixture(scope="module")

@@ -8,7 +8,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from rotorlib import build_model, load_rotor, modal
+from rotorlib import build_model, modal
 from rotorlib.errors import InputError
 from rotorlib.newmark import TimeResult
 from rotorlib.verification import (
@@ -21,11 +21,6 @@ from rotorlib.verification import (
     step_halving_errors,
     undamped_energy_drift,
 )
-
-
-@pytest.fixture(scope="module")
-def rig():
-    return load_rotor("data/rig.toml")
 
 
 def test_harmonic_amplitudes_keep_amplitude_and_phase():
