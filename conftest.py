@@ -1,7 +1,9 @@
 """Test-session settings: the tests and doctests never read or write the developer's cache (.cache/); the paper's rig
-as a shared fixture."""
+as a shared fixture; every figure a test opens is closed after it."""
 
 from __future__ import annotations
+
+import sys
 
 import pytest
 
@@ -23,3 +25,11 @@ def rig():
     from rotorlib import load_rotor
 
     return load_rotor("data/rig.toml")
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    # pyplot keeps every figure a test opens until closed; only where pyplot is loaded at all
+    yield
+    if "matplotlib.pyplot" in sys.modules:
+        sys.modules["matplotlib.pyplot"].close("all")

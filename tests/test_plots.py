@@ -71,12 +71,6 @@ def run(rig):
     return integrate(rig, 3000, revolutions=20, steps_per_rev=N, discard=100)
 
 
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
-
-
 def one_line(excinfo) -> str:
     msg = str(excinfo.value)
     assert "\n" not in msg and "allowed" in msg, msg

@@ -11,7 +11,6 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 from matplotlib.collections import QuadMesh
@@ -30,12 +29,6 @@ from rotorlib.plots import (
     plot_quantity_map,
 )
 from rotorlib.regimes import CATEGORIES
-
-
-@pytest.fixture(autouse=True)
-def _close():
-    yield
-    plt.close("all")
 
 
 def _mesh(ax):

@@ -30,12 +30,6 @@ from rotorlib.plots.bifurcation import EVENT_MARKERS, STABLE_STYLE, UNSTABLE_STY
 STEPS = 32  # coarse: what is drawn is under test, not the orbits' accuracy
 
 
-@pytest.fixture(autouse=True)
-def _close():
-    yield
-    plt.close("all")
-
-
 @pytest.fixture(scope="module")
 def rig_branch():
     rig = loading_condition(load_rotor("data/rig.toml"), 1)

@@ -5,7 +5,6 @@ from __future__ import annotations
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
@@ -21,12 +20,6 @@ from rotorlib.plots.derivation import (
     plot_step_study,
 )
 from rotorlib.verification import Dop853Comparison, LinearResponseCheck
-
-
-@pytest.fixture(autouse=True)
-def _close():
-    yield
-    plt.close("all")
 
 
 def test_matrix_structure_draws_the_signs():

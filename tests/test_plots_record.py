@@ -14,7 +14,6 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
@@ -29,12 +28,6 @@ from rotorlib.signal import amplitude_spectrum, cascade, poincare_points
 from rotorlib.sweeps import sweep
 
 N = 64
-
-
-@pytest.fixture(autouse=True)
-def _close():
-    yield
-    plt.close("all")
 
 
 @pytest.fixture(scope="module")
